@@ -1,0 +1,39 @@
+// Loading and saving meshes in every format jodtune accepts.
+#pragma once
+
+#include "core/mesh.h"
+
+#include <stdexcept>
+#include <string>
+
+namespace jt {
+
+// Every reader and writer failure. what() is one line that names the file and, where it applies,
+// the line or byte offset and what was expected: "bunny.ply: byte 1043: expected 3 floats, file ends".
+class MeshIoError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+// What cleaning did on load. Nothing is dropped silently: callers report these counts.
+struct CleanReport {
+  std::size_t dropped_unreferenced_vertices = 0;
+  std::size_t dropped_degenerate_faces = 0;  // faces whose corners repeat
+  std::size_t triangulated_polygons = 0;     // input polygons with more than three corners
+};
+
+struct LoadedMesh {
+  Mesh mesh;
+  CleanReport clean;
+  std::string format;  // "obj", "ply", "off", "stl", "gltf", "glb", "drc"
+};
+
+// Reads any supported file (chosen by extension, confirmed by content), then cleans it.
+// Throws MeshIoError on anything unreadable, malformed or unsupported.
+LoadedMesh load_mesh(const std::string& path);
+
+// Writes by extension (.obj, .ply binary, .glb, .drc). Writes to a temporary name in the same
+// folder and renames, so a failure leaves no partial file. Throws MeshIoError.
+void save_mesh(const Mesh& mesh, const std::string& path);
+
+}  // namespace jt

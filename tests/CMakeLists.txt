@@ -1,0 +1,39 @@
+include(GoogleTest)
+
+# Tests that use the real meshes and reference values look for ../shared next to the source tree
+# and skip, saying so, when it is absent.
+get_filename_component(JODTUNE_SHARED_DIR ${PROJECT_SOURCE_DIR}/../shared ABSOLUTE)
+
+# Helpers shared by the test programs: generated meshes, temporary folders, running the CLI.
+file(GLOB support_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/support/*.cpp)
+add_library(jodtune_test_support STATIC ${support_sources})
+target_link_libraries(jodtune_test_support PUBLIC jodtune_lib GTest::gtest)
+target_include_directories(jodtune_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_definitions(jodtune_test_support PUBLIC
+  JODTUNE_SHARED_DIR="${JODTUNE_SHARED_DIR}"
+  JODTUNE_BINARY="$<TARGET_FILE:jodtune>"
+  JODTUNE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+# One GoogleTest program per module folder (tests/<module>/*.cpp -> test_<module>).
+file(GLOB test_dirs LIST_DIRECTORIES true ${CMAKE_CURRENT_SOURCE_DIR}/*)
+foreach(dir ${test_dirs})
+  get_filename_component(module ${dir} NAME)
+  if(NOT IS_DIRECTORY ${dir} OR module STREQUAL "bench" OR module STREQUAL "support" OR module STREQUAL "fuzz")
+    continue()
+  endif()
+  file(GLOB sources CONFIGURE_DEPENDS ${dir}/*.cpp)
+  if(NOT sources)
+    continue()
+  endif()
+  add_executable(test_${module} ${sources})
+  target_link_libraries(test_${module} PRIVATE jodtune_lib jodtune_test_support GTest::gtest_main)
+  add_dependencies(test_${module} jodtune)
+  gtest_discover_tests(test_${module} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 1200)
+endforeach()
+
+if(JODTUNE_BUILD_BENCH)
+  find_package(benchmark QUIET)
+  if(benchmark_FOUND)
+    add_subdirectory(bench)
+  endif()
+endif()
