@@ -1,5 +1,7 @@
 #include "cli/command_registry.h"
 
+#include <malloc.h>
+
 #include <algorithm>
 #include <exception>
 #include <iostream>
@@ -13,6 +15,11 @@ std::vector<CommandInfo>& command_registry() {
 }  // namespace jt::cli
 
 int main(int argc, char** argv) {
+  // First writes to fresh pages are expensive on VMs (measured ~4 ms/MB here): keep freed memory in
+  // the process so the loaders' and metrics' large buffers are reused rather than returned to the
+  // kernel and faulted in again (FMPD reference side 94 -> 49 ms CPU on igea).
+  mallopt(M_MMAP_THRESHOLD, 256 << 20);
+  mallopt(M_TRIM_THRESHOLD, 512 << 20);
   CLI::App app{"jodtune: choose Draco quantization and QEM levels of detail from predicted visibility (JOD)"};
   app.require_subcommand(1);
   app.set_version_flag("--version", "jodtune 0.1.0");
