@@ -1,0 +1,81 @@
+// jodtune encode MESH --qp N [--qn N] [--qt N] [--qc N] [--speed S] --out FILE.glb|.drc [--json]:
+// one real Draco candidate, written as a Draco-compressed glTF binary or a raw Draco bitstream.
+#include <chrono>
+#include <filesystem>
+#include <iostream>
+#include <memory>
+#include <nlohmann/json.hpp>
+
+#include "cli/command_registry.h"
+#include "codecs/draco_codec.h"
+#include "core/mesh_io.h"
+
+namespace {
+
+struct EncodeArgs {
+  std::string mesh, out;
+  jt::codecs::EncodeOptions options;
+  bool json = false;
+};
+
+int run_encode(const EncodeArgs& a) {
+  const auto start = std::chrono::steady_clock::now();
+  const jt::Mesh mesh = jt::load_mesh(a.mesh).mesh;
+  // encode() gives the decoded mesh and both container sizes; the file itself is then written
+  // with the same settings, so its size is the glb_bytes / drc_bytes reported.
+  const jt::codecs::Encoded e = jt::codecs::encode(mesh, a.options);
+  jt::codecs::write_encoded(mesh, a.options, a.out);
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+
+  nlohmann::json j;
+  j["file"] = a.out;
+  j["bytes"] = std::filesystem::file_size(a.out);
+  j["vertices"] = e.decoded.num_vertices();
+  j["faces"] = e.decoded.num_faces();
+  j["qp"] = a.options.qp;
+  j["qn"] = a.options.qn;
+  j["qt"] = a.options.qt;
+  j["qc"] = a.options.qc;
+  j["speed"] = a.options.speed;
+  j["drc_bytes"] = e.drc_bytes;
+  j["glb_bytes"] = e.glb_bytes;
+  j["uncompressed_glb_bytes"] = jt::codecs::uncompressed_glb_size(mesh);
+  j["input_vertices"] = mesh.num_vertices();
+  j["input_faces"] = mesh.num_faces();
+  j["collapsed_faces"] = e.collapsed_faces;
+  j["encode_seconds"] = e.encode_seconds;
+  j["decode_seconds"] = e.decode_seconds;
+  j["seconds"] = seconds;
+  if (a.json) {
+    std::cout << j.dump() << "\n";
+    return 0;
+  }
+  std::cout << a.out << ": " << j["bytes"] << " bytes, " << j["vertices"] << " vertices, " << j["faces"]
+            << " faces (qp " << a.options.qp << ", speed " << a.options.speed << ")\n"
+            << "  drc bytes:              " << e.drc_bytes << "\n"
+            << "  glb bytes:              " << e.glb_bytes << "\n"
+            << "  uncompressed glb bytes: " << j["uncompressed_glb_bytes"] << "\n"
+            << "  faces collapsed by quantization: " << e.collapsed_faces << "\n"
+            << "  encode / decode / total seconds: " << e.encode_seconds << " / " << e.decode_seconds << " / "
+            << seconds << "\n";
+  return 0;
+}
+
+jt::cli::RegisterCommand reg{
+    "encode", "Encode a mesh with Draco at a position quantization and write .glb or .drc",
+    [](CLI::App& app) {
+      auto a = std::make_shared<EncodeArgs>();
+      app.add_option("mesh", a->mesh, "Mesh file (.obj .ply .off .stl .gltf .glb .drc)")->required();
+      app.add_option("--qp", a->options.qp, "Position quantization bits (1-30)")->required();
+      app.add_option("--qn", a->options.qn, "Normal quantization bits (1-30)")->capture_default_str();
+      app.add_option("--qt", a->options.qt, "Texture-coordinate quantization bits (1-30)")
+          ->capture_default_str();
+      app.add_option("--qc", a->options.qc, "Colour quantization bits (1-30)")->capture_default_str();
+      app.add_option("--speed", a->options.speed, "Draco encoder speed 0-10 (10 - compression level)")
+          ->capture_default_str();
+      app.add_option("--out", a->out, "Output .glb (KHR_draco_mesh_compression) or .drc")->required();
+      app.add_flag("--json", a->json, "Print one JSON object instead of text");
+      return [a]() -> int { return run_encode(*a); };
+    }};
+
+}  // namespace

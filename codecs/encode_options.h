@@ -1,0 +1,20 @@
+// Option checks and the Draco glTF container shared by the codec functions (internal to codecs/).
+#pragma once
+
+#include <draco/mesh/mesh.h>
+
+#include <cstdint>
+#include <vector>
+
+#include "codecs/draco_codec.h"
+
+namespace jt::codecs {
+
+// Throws std::invalid_argument naming the first option out of range.
+void check_options(const EncodeOptions& options);
+
+// The GLB Draco's glTF encoder writes for `dm`. The encoder reads its settings from the mesh, so this
+// marks `dm` for compression with `options`.
+std::vector<std::uint8_t> draco_glb_bytes(draco::Mesh& dm, const EncodeOptions& options);
+
+}  // namespace jt::codecs
