@@ -1,0 +1,27 @@
+// Making a triangle soup addable to a halfedge structure the way CGAL-based loaders do.
+#pragma once
+
+#include <cstddef>
+
+#include "core/mesh.h"
+
+namespace jt {
+
+struct ManifoldSplitReport {
+  std::size_t duplicated_corners = 0;  // vertex copies appended after the original vertices
+  std::size_t dropped_faces = 0;       // faces that could not be added even with fresh copies
+};
+
+// Adds the faces one by one, in order, to a CGAL halfedge mesh (CGAL::Euler::add_face). A face that
+// cannot be added gets a fresh copy of each corner that cannot be attached — a corner already
+// surrounded by faces, or whose outgoing edge already has a face on that side — or, when no corner
+// is at fault, fresh copies of all three; if it still cannot be added it is dropped. This is what the
+// loader of the reference MSDM2 implementation (MEPP2) does, and the copies become border vertices
+// that count in MSDM2's mean, so reproducing it keeps non-manifold inputs (lionstatue.obj) exact.
+//
+// The result has only positions and faces: the original vertices keep their indices, copies are
+// appended, and surviving faces keep their relative order. On a manifold mesh it returns the same
+// geometry with an empty report.
+Mesh split_non_manifold_like_cgal_loader(const Mesh& mesh, ManifoldSplitReport* report = nullptr);
+
+}  // namespace jt

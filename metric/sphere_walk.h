@@ -1,0 +1,142 @@
+// Pieces shared by MSDM2's two sphere walks (curvature regions and neighbourhoods): per-thread
+// scratch with a visited-stamp array, and the two edge-clipping rules of the reference
+// implementation, which differ on purpose in their degenerate cases.
+#pragma once
+
+#include <cfloat>
+#include <cmath>
+#include <cstdint>
+#include <vector>
+
+#include "core/mesh.h"
+#include "metric/mesh_graph.h"
+
+namespace jt::metric {
+
+// Reused across the walks one thread does, so a walk allocates nothing once the buffers have grown.
+// A walk grows the regions of up to kMaxRadii radii at once; each vertex keeps the set of regions it
+// has joined as a bit mask, valid iff its stamp equals the walk's number (no clearing per walk).
+class WalkScratch {
+ public:
+  static constexpr int kMaxRadii = 8;
+  using Mask = std::uint8_t;
+  struct Entry {
+    std::uint32_t vertex;
+    Mask scales;  // regions the vertex joined when pushed, still to be grown from it
+  };
+
+  void begin(std::size_t num_vertices) {
+    if (stamps_.size() != num_vertices) {
+      stamps_.assign(num_vertices, 0);
+      masks_.assign(num_vertices, 0);
+    }
+    if (++current_ == 0) {  // wrapped: old stamps could collide with new walk numbers
+      std::fill(stamps_.begin(), stamps_.end(), 0);
+      current_ = 1;
+    }
+    stack.clear();
+  }
+  Mask regions(std::uint32_t v) const { return stamps_[v] == current_ ? masks_[v] : Mask(0); }
+  void join(std::uint32_t v, Mask scales) {
+    masks_[v] = regions(v) | scales;
+    stamps_[v] = current_;
+  }
+  std::vector<Entry> stack;
+
+ private:
+  std::vector<std::uint32_t> stamps_;
+  std::vector<Mask> masks_;
+  std::uint32_t current_ = 0;
+};
+
+// Clips the edge vector `edge` starting at p (inside the sphere of centre o and radius r) to the
+// sphere. Returns true when the edge leaves the sphere (edge is shortened to the crossing), false
+// when it ends inside. Rules of the curvature walk: an edge with squared length below DBL_EPSILON
+// counts as inside; a negative discriminant (rounding) counts as clipped with the edge unchanged.
+inline bool clip_to_sphere_curvature(const Vec3& o, double r, const Vec3& p, Vec3& edge) {
+  const Vec3 w = p - o;
+  const double a = edge.dot(edge);
+  if (std::fabs(a) < DBL_EPSILON) return false;
+  const double b = 2.0 * edge.dot(w);
+  const double c = w.dot(w) - r * r;
+  const double delta = b * b - 4.0 * a * c;
+  if (delta < 0.0) return true;
+  const double t = (-b + std::sqrt(delta)) / (2.0 * a);
+  if (t >= 1.0) return false;
+  edge *= t;
+  return true;
+}
+
+// The same for the neighbourhood walk, whose degenerate cases differ: a zero-length edge counts as
+// clipped (its far vertex is sampled each time it is met and never joins the region), a negative
+// discriminant or crossing parameter keeps the whole edge as "clipped", and a crossing at
+// t < 1e-16 is moved to t = 0.01 so the sample is not the start point again.
+inline bool clip_to_sphere_neighbourhood(const Vec3& o, double r, const Vec3& p, Vec3& edge) {
+  const Vec3 w = p - o;
+  const double a = edge.dot(edge);
+  const double b = 2.0 * edge.dot(w);
+  const double c = w.dot(w) - r * r;
+  const double delta = b * b - 4.0 * a * c;
+  if (a == 0.0) return true;
+  if (delta < 0.0) return true;
+  double t = (-b + std::sqrt(delta)) / (2.0 * a);
+  if (t < 0.0) return true;
+  if (t >= 1.0) return false;
+  if (t < 1e-16) t = 0.01;
+  edge *= t;
+  return true;
+}
+
+}  // namespace jt::metric
+
+namespace jt::metric {
+
+// Grows MSDM2's sphere regions around vertex o for several radii in one pass, producing exactly what
+// one walk per radius would: from a region vertex p the edge to a neighbour w is taken when p is o or
+// the edge points outward, (w - p)·(p - o) > 0; it is clipped to each radius' sphere for which p is in
+// the region; where it is not clipped, w joins that radius' region. Sharing the pass saves the
+// adjacency reads and outward tests, which dominate the walks.
+//
+// position(v) gives a vertex's position; clip(o, r, p, edge&) is one of the clip rules above.
+// on_edge(p, spoke, edge, scales, clipped, was_clipped) is called once per taken edge with the bit
+// mask of radii it was taken for, and per radius index its clipped vector and whether it was clipped.
+// on_join(w, scales) is called when w joins the regions in the mask `scales` (o joins all at start,
+// without a call).
+template <class Position, class Clip, class OnEdge, class OnJoin>
+void nested_sphere_walk(const MeshGraph& graph, std::size_t num_vertices, const Position& position,
+                        std::uint32_t o, const double* radii, int num_radii, WalkScratch& scratch,
+                        const Clip& clip, const OnEdge& on_edge, const OnJoin& on_join) {
+  using Mask = WalkScratch::Mask;
+  const Mask all = static_cast<Mask>((1u << num_radii) - 1);
+  const Vec3 origin = position(o);
+  Vec3 clipped[WalkScratch::kMaxRadii];
+  bool was_clipped[WalkScratch::kMaxRadii];
+  scratch.begin(num_vertices);
+  scratch.join(o, all);
+  scratch.stack.push_back({o, all});
+  while (!scratch.stack.empty()) {
+    const auto [p, scales] = scratch.stack.back();
+    scratch.stack.pop_back();
+    const Vec3 pp = position(p);
+    for (const Spoke* s = graph.begin(p); s != graph.end(p); ++s) {
+      const Vec3 edge = position(s->to) - pp;
+      if (p != o && !(edge.dot(pp - origin) > 0.0)) continue;
+      Mask entered = 0;
+      for (int i = 0; i < num_radii; ++i) {
+        if (!(scales >> i & 1)) continue;
+        clipped[i] = edge;
+        was_clipped[i] = clip(origin, radii[i], pp, clipped[i]);
+        if (!was_clipped[i]) entered |= static_cast<Mask>(1u << i);
+      }
+      on_edge(p, *s, edge, scales, clipped, was_clipped);
+      const Mask fresh = static_cast<Mask>(entered & ~scratch.regions(s->to));
+      if (fresh) {
+        scratch.join(s->to, fresh);
+        on_join(s->to, fresh);
+        scratch.stack.push_back({s->to, fresh});
+      }
+    }
+  }
+}
+
+}  // namespace jt::metric

@@ -1,0 +1,79 @@
+// Every pair of ../shared/reference/msdm2_fmpd_reference.csv against the values of the reference
+// implementation (MEPP2's MSDM2 filter): each direction and the symmetric score within 1%.
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "core/mesh_io.h"
+#include "metric/msdm2.h"
+#include "support/test_support.h"
+
+namespace {
+
+struct Row {
+  std::string reference, distorted;
+  std::string dist_to_ref, ref_to_dist, symmetric;  // "NA" where the reference implementation crashed
+};
+
+std::vector<Row> read_rows(const std::filesystem::path& csv) {
+  std::ifstream in(csv);
+  std::vector<Row> rows;
+  std::string line;
+  std::getline(in, line);  // header
+  while (std::getline(in, line)) {
+    std::vector<std::string> cells;
+    std::stringstream ss(line);
+    for (std::string cell; std::getline(ss, cell, ',');) cells.push_back(cell);
+    if (cells.size() < 8) continue;
+    rows.push_back({cells[0], cells[1], cells[5], cells[6], cells[7]});
+  }
+  return rows;
+}
+
+TEST(Msdm2Reference, EveryCsvPairWithinOnePercent) {
+  JT_REQUIRE_SHARED();
+  const auto shared = jt::test::shared_dir();
+  const auto rows = read_rows(shared / "reference" / "msdm2_fmpd_reference.csv");
+  ASSERT_GE(rows.size(), 30u);
+  double worst = 0.0;
+  std::string worst_what;
+  std::size_t compared = 0;
+  for (const Row& row : rows) {
+    SCOPED_TRACE(row.distorted);
+    const jt::Mesh ref = jt::load_mesh((shared / "meshes" / row.reference).string()).mesh;
+    const jt::Mesh dist = jt::load_mesh((shared / "reference" / row.distorted).string()).mesh;
+    const auto r = jt::metric::msdm2(ref, dist);
+    const std::pair<const std::string*, double> checks[] = {
+        {&row.dist_to_ref, r.test_to_ref}, {&row.ref_to_dist, r.ref_to_test}, {&row.symmetric, r.symmetric}};
+    const char* names[] = {"dist_to_ref", "ref_to_dist", "symmetric"};
+    for (int i = 0; i < 3; ++i) {
+      const double ours = checks[i].second;
+      EXPECT_TRUE(std::isfinite(ours)) << names[i];
+      EXPECT_GE(ours, 0.0);
+      EXPECT_LE(ours, 1.0);
+      if (*checks[i].first == "NA") continue;
+      const double expected = std::stod(*checks[i].first);
+      const double rel = std::abs(ours - expected) / expected;
+      EXPECT_LT(rel, 0.01) << names[i] << ": ours " << ours << ", reference " << expected;
+      // Stricter: the reference's six printed significant digits, to one unit in the last (the
+      // printed symmetric score is the mean of unrounded values, so it may round the other way).
+      const double unit = std::pow(10.0, std::floor(std::log10(expected)) - 5);
+      EXPECT_LE(std::abs(ours - expected), unit)
+          << names[i] << ": ours " << ours << ", reference " << expected;
+      ++compared;
+      if (rel > worst) {
+        worst = rel;
+        worst_what =
+            row.distorted + " " + names[i] + ": ours " + std::to_string(ours) + " vs " + *checks[i].first;
+      }
+    }
+  }
+  EXPECT_GT(compared, 60u);
+  std::cout << "[ msdm2 ] " << compared << " values compared; worst relative difference " << worst << " ("
+            << worst_what << ")\n";
+}
+
+}  // namespace
