@@ -1,5 +1,7 @@
 #include "core/mesh.h"
 
+#include <Eigen/Geometry>  // cross()
+
 #include <limits>
 
 namespace jt {

@@ -1,10 +1,11 @@
 // Loading and saving meshes in every format jodtune accepts.
 #pragma once
 
-#include "core/mesh.h"
-
 #include <stdexcept>
 #include <string>
+#include <string_view>
+
+#include "core/mesh.h"
 
 namespace jt {
 
@@ -31,6 +32,9 @@ struct LoadedMesh {
 // Reads any supported file (chosen by extension, confirmed by content), then cleans it.
 // Throws MeshIoError on anything unreadable, malformed or unsupported.
 LoadedMesh load_mesh(const std::string& path);
+// The same on bytes already in memory; `format` is an extension from LoadedMesh::format and `name`
+// labels the messages. (.gltf needs its folder for external buffers: use load_mesh for it.)
+LoadedMesh parse_mesh(std::string_view bytes, const std::string& format, const std::string& name);
 
 // Writes by extension (.obj, .ply binary, .glb, .drc). Writes to a temporary name in the same
 // folder and renames, so a failure leaves no partial file. Throws MeshIoError.

@@ -1,0 +1,24 @@
+// Whole-file reads and crash-safe writes shared by the readers and writers.
+#pragma once
+
+#include <cstdint>
+#include <functional>
+#include <string>
+
+namespace jt {
+
+// The file's bytes. Throws MeshIoError naming the file when it is missing, a directory, unreadable
+// or not a regular file.
+std::string read_file_bytes(const std::string& path);
+
+// Writes through `fill` to a temporary name in the same folder, then renames over `path`, so
+// readers never see a partial file. Any failure (including an exception from `fill`) removes the
+// temporary file and throws MeshIoError.
+void write_file_atomically(const std::string& path, const std::function<void(std::FILE*)>& fill);
+// Convenience: the whole content at once.
+void write_file_atomically(const std::string& path, const std::string& bytes);
+
+// Lower-case extension without the dot ("obj"); empty when there is none.
+std::string lower_extension(const std::string& path);
+
+}  // namespace jt
