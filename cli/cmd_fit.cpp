@@ -9,6 +9,7 @@
 #include <stdexcept>
 
 #include "cli/command_registry.h"
+#include "core/file_bytes.h"
 #include "retarget/table_fit.h"
 
 namespace {
@@ -20,16 +21,6 @@ struct FitArgs {
   int folds = 10;
   bool json = false;
 };
-
-void write_atomically(const std::string& path, const std::string& text) {
-  const std::string tmp = path + ".tmp";
-  {
-    std::ofstream out(tmp, std::ios::binary);
-    out << text;
-    if (!out) throw std::runtime_error(tmp + ": cannot write");
-  }
-  std::filesystem::rename(tmp, path);
-}
 
 int run_fit(const FitArgs& args) {
   namespace rt = jt::retarget;
@@ -58,7 +49,7 @@ int run_fit(const FitArgs& args) {
     throw std::runtime_error((args.data.empty() ? args.geometric : args.data) +
                              ": no group has two rows with a metric value > 0 to fit");
   if (!args.emit_cpp.empty())
-    write_atomically(
+    jt::write_file_atomically(
         args.emit_cpp,
         rt::fitted_params_source(
             fits, "jodtune fit --geometric <Geo-metric CSV folder> --emit-cpp retarget/fitted_params.cpp"));

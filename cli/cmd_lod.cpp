@@ -1,0 +1,95 @@
+// `jodtune lod MESH`: levels of detail and the distances at which each may be swapped in.
+#include <cstdio>
+#include <iostream>
+#include <memory>
+
+#include "cli/command_registry.h"
+#include "core/file_bytes.h"
+#include "core/mesh_io.h"
+#include "tuner/candidate_grid.h"
+#include "tuner/lod_table.h"
+#include "tuner/tune_cli.h"
+
+namespace {
+
+struct LodArgs {
+  std::string mesh, out_dir, report;
+  std::string ratios = "1,0.5,0.25,0.125,0.0625,0.03125";
+  std::string qp;  // empty: uncompressed levels; N; or "auto"
+  std::string auto_qps = "6:16";
+  std::string criterion = "cumulative";
+  std::string metric = "both";
+  double threshold = 0.7;
+  bool json = false;
+  jt::tuner::ViewingCli viewing;
+};
+
+int run_lod(const LodArgs& a) {
+  using namespace jt::tuner;
+  const jt::LoadedMesh loaded = jt::load_mesh(a.mesh);
+  LodTableOptions o;
+  o.ratios = parse_ratio_list(a.ratios);
+  if (a.qp == "auto") {
+    o.qp_auto = true;
+    o.auto_qps = parse_qp_list(a.auto_qps);
+  } else if (!a.qp.empty()) {
+    o.qp = parse_qp_list(a.qp).front();
+    if (parse_qp_list(a.qp).size() != 1)
+      throw std::runtime_error("--qp takes one value or 'auto', got '" + a.qp + "'");
+  }
+  o.criterion = parse_swap_criterion(a.criterion);
+  o.metric = parse_metric_choice(a.metric);
+  o.threshold = a.threshold;
+  o.viewing = a.viewing.spec();
+  o.distance_model = a.viewing.model();
+
+  LodTable table = build_lod_table(loaded.mesh, o);
+  nlohmann::json j = a.out_dir.empty() ? lod_json(table, o) : write_lod_dir(table, o, a.out_dir);
+  j["input"] = {
+      {"path", a.mesh}, {"vertices", loaded.mesh.num_vertices()}, {"faces", loaded.mesh.num_faces()}};
+  if (!a.report.empty()) jt::write_file_atomically(a.report, j.dump(2) + "\n");
+  if (a.json) {
+    std::cout << j.dump() << "\n";
+    return 0;
+  }
+  std::printf("%s: %zu triangles, me = %.4g, camera fov %.1f deg; %s criterion, delta = %.2f JOD\n",
+              a.mesh.c_str(), loaded.mesh.num_faces(), table.me, o.viewing.fov_deg,
+              to_string(o.criterion).c_str(), o.threshold);
+  std::printf("%5s %8s %9s %4s %10s %12s %10s %10s %10s %8s\n", "level", "ratio", "faces", "qp", "bytes",
+              "swap_dist", "screen", "unity_h", "unreal_ss", "jod");
+  for (const LodRow& r : table.levels) {
+    std::printf("%5zu %8.4g %9zu %4s %10zu %12.5g %10s %10.4f %10.4f %8s\n", r.level, r.ratio, r.faces,
+                r.qp ? std::to_string(r.qp).c_str() : "-", r.bytes, r.swap_distance,
+                r.screen_fraction ? std::to_string(*r.screen_fraction).c_str() : "-",
+                r.unity_transition_height, r.unreal_screen_size,
+                r.jod_at_swap ? std::to_string(*r.jod_at_swap).substr(0, 7).c_str() : "-");
+  }
+  if (!a.out_dir.empty())
+    std::printf("wrote %zu levels and lod.json to %s\n", table.levels.size(), a.out_dir.c_str());
+  return 0;
+}
+
+jt::cli::RegisterCommand reg{
+    "lod", "build QEM levels of detail with perceptual swap distances (Unity/Unreal terms too)",
+    [](CLI::App& app) {
+      auto a = std::make_shared<LodArgs>();
+      app.add_option("mesh", a->mesh, "input mesh")->required();
+      app.add_option("--ratios", a->ratios, "levels as fractions of the triangles")->capture_default_str();
+      app.add_option("--qp", a->qp,
+                     "Draco-encode every level at N bits, or 'auto': per level the cheapest qp "
+                     "within budget at its swap distance (default: uncompressed)");
+      app.add_option("--auto-qp", a->auto_qps, "qps --qp auto chooses from")->capture_default_str();
+      app.add_option("--criterion", a->criterion,
+                     "cumulative: JOD(L0->Li) >= -i*delta; step: JOD(L(i-1)->Li) >= -delta")
+          ->check(CLI::IsMember({"cumulative", "step"}))
+          ->capture_default_str();
+      app.add_option("--threshold", a->threshold, "delta, JOD per swap")->capture_default_str();
+      app.add_option("--metric", a->metric, "msdm2, fmpd or both")->capture_default_str();
+      a->viewing.add(app);
+      app.add_option("--out-dir", a->out_dir, "write level_<i>.glb files and lod.json here");
+      app.add_option("--report", a->report, "write the table as JSON");
+      app.add_flag("--json", a->json, "print the table as one JSON object on stdout");
+      return [a]() { return run_lod(*a); };
+    }};
+
+}  // namespace

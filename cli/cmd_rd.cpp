@@ -1,0 +1,58 @@
+// `jodtune rd MESH`: rate–distortion data of the whole candidate grid, as CSV and SVG.
+#include <cstdio>
+#include <iostream>
+#include <memory>
+
+#include "cli/command_registry.h"
+#include "core/file_bytes.h"
+#include "core/mesh_io.h"
+#include "tuner/rd.h"
+#include "tuner/tune_cli.h"
+
+namespace {
+
+struct RdArgs {
+  std::string mesh, csv, svg;
+  std::string y = "jod";
+  double threshold = 1.0;
+  bool quiet = false;
+  jt::tuner::ViewingCli viewing;
+  jt::tuner::GridCli grid;
+};
+
+int run_rd(const RdArgs& a) {
+  using namespace jt::tuner;
+  const jt::LoadedMesh loaded = jt::load_mesh(a.mesh);
+  RdOptions o;
+  o.grid = a.grid.options(a.viewing.model());
+  o.viewing = a.viewing.spec();
+  o.threshold = a.threshold;
+  o.progress = terminal_progress("rd", a.quiet);
+  const RdResult rd = rate_distortion(loaded.mesh, o);
+  if (o.progress) std::fprintf(stderr, "\n");
+  const std::string csv = rd_csv(rd);
+  if (!a.csv.empty()) jt::write_file_atomically(a.csv, csv);
+  if (!a.svg.empty()) jt::write_file_atomically(a.svg, rd_svg(rd, a.y));
+  // Without --csv the data goes to stdout, so `jodtune rd mesh > rd.csv` works.
+  if (a.csv.empty()) std::cout << csv;
+  return 0;
+}
+
+jt::cli::RegisterCommand reg{
+    "rd", "rate-distortion data of every (QEM level, Draco qp) candidate, as CSV and SVG", [](CLI::App& app) {
+      auto a = std::make_shared<RdArgs>();
+      app.add_option("mesh", a->mesh, "input mesh")->required();
+      a->grid.add(app);
+      a->viewing.add(app);
+      app.add_option("--threshold", a->threshold, "JOD budget for the within_budget column")
+          ->capture_default_str();
+      app.add_option("--csv", a->csv, "write the rows here (default: stdout)");
+      app.add_option("--svg", a->svg, "write a plot: one curve per QEM level");
+      app.add_option("--y", a->y, "plotted quantity: jod, jod_msdm2, jod_fmpd, msdm2 or fmpd")
+          ->check(CLI::IsMember({"jod", "jod_msdm2", "jod_fmpd", "msdm2", "fmpd"}))
+          ->capture_default_str();
+      app.add_flag("--quiet", a->quiet, "no progress line");
+      return [a]() { return run_rd(*a); };
+    }};
+
+}  // namespace

@@ -1,0 +1,83 @@
+// `jodtune tune MESH`: the cheapest Draco/QEM candidate within a JOD budget.
+#include <cstdio>
+#include <iostream>
+#include <memory>
+
+#include "cli/command_registry.h"
+#include "core/file_bytes.h"
+#include "core/mesh_io.h"
+#include "tuner/report.h"
+#include "tuner/tune.h"
+#include "tuner/tune_cli.h"
+
+namespace {
+
+struct TuneArgs {
+  std::string mesh, out, report, csv;
+  double threshold = 1.0;
+  std::string search = "smart";
+  bool best_effort = false, quiet = false, json = false;
+  jt::tuner::ViewingCli viewing;
+  jt::tuner::GridCli grid;
+};
+
+int run_tune(const TuneArgs& a) {
+  using namespace jt::tuner;
+  const jt::LoadedMesh loaded = jt::load_mesh(a.mesh);
+  TuneOptions options;
+  options.grid = a.grid.options(a.viewing.model());
+  options.viewing = a.viewing.spec();
+  options.search.mode = parse_search_mode(a.search);
+  options.search.threshold = a.threshold;
+  options.progress = terminal_progress("tune", a.quiet);
+
+  const TuneRun run = tune(loaded.mesh, options);
+  if (options.progress) std::fprintf(stderr, "\n");
+  const TuneResult& r = run.result;
+  const InputFacts facts = input_facts(a.mesh, loaded);
+  const nlohmann::json report = tune_report(facts, options, r);
+
+  if (!a.report.empty()) jt::write_file_atomically(a.report, report.dump(2) + "\n");
+  if (!a.csv.empty()) jt::write_file_atomically(a.csv, candidates_csv(r.candidates));
+  const bool ship = r.within_budget || a.best_effort;
+  if (!a.out.empty() && ship) run.write_chosen(a.out);
+
+  if (a.json)
+    std::cout << report.dump() << "\n";
+  else if (!a.quiet)
+    std::cout << tune_summary(facts, options, r);
+
+  if (!r.within_budget) {
+    std::cerr << "jodtune tune: " << a.mesh << ": no candidate is within JOD -" << a.threshold
+              << " at this viewing geometry"
+              << (a.best_effort ? " (best effort: reporting the best JOD found)"
+                                : " (use --best-effort to take the best one anyway)")
+              << "\n";
+    return a.best_effort ? 0 : 2;
+  }
+  return 0;
+}
+
+jt::cli::RegisterCommand reg{
+    "tune", "choose the cheapest Draco qp / QEM level whose predicted JOD is within budget",
+    [](CLI::App& app) {
+      auto a = std::make_shared<TuneArgs>();
+      app.add_option("mesh", a->mesh, "input mesh")->required();
+      app.add_option("--threshold", a->threshold, "JOD budget: accept JOD >= -threshold")
+          ->capture_default_str();
+      app.add_option("--search", a->search, "smart or exhaustive")
+          ->check(CLI::IsMember({"smart", "exhaustive"}))
+          ->capture_default_str();
+      a->grid.add(app);
+      a->viewing.add(app);
+      app.add_flag("--best-effort", a->best_effort,
+                   "when nothing is within budget, take the best JOD and exit 0");
+      app.add_option("--out", a->out, "write the chosen candidate (.glb or .drc)");
+      app.add_option("--report", a->report, "write the full JSON report");
+      app.add_option("--csv", a->csv, "write the scored candidates as CSV");
+      app.add_flag("--quiet", a->quiet, "no progress line, no summary");
+      app.add_flag("--json", a->json, "print the report as one JSON object on stdout");
+      return [a]() { return run_tune(*a); };
+    }};
+
+}  // namespace

@@ -1,0 +1,65 @@
+// `jodtune tune-all DIR --out-dir OUT`: tune every mesh under DIR, resumably.
+#include <cstdio>
+#include <iostream>
+#include <memory>
+
+#include "cli/command_registry.h"
+#include "tuner/batch.h"
+#include "tuner/tune_cli.h"
+
+namespace {
+
+struct TuneAllArgs {
+  std::string dir, out_dir;
+  unsigned jobs = 1;
+  double threshold = 1.0;
+  std::string search = "smart";
+  bool quiet = false;
+  jt::tuner::ViewingCli viewing;
+  jt::tuner::GridCli grid;
+};
+
+int run_tune_all(const TuneAllArgs& a) {
+  using namespace jt::tuner;
+  BatchOptions o;
+  o.tune.grid = a.grid.options(a.viewing.model());
+  o.tune.viewing = a.viewing.spec();
+  o.tune.search.mode = parse_search_mode(a.search);
+  o.tune.search.threshold = a.threshold;
+  o.out_dir = a.out_dir;
+  o.jobs = a.jobs;
+  std::size_t failed = 0;
+  const auto entries = tune_all(a.dir, o, [&](const BatchEntry& e) {
+    if (e.status == "failed") {
+      ++failed;
+      std::cerr << "jodtune tune-all: " << e.error << "\n";
+    } else if (!a.quiet) {
+      std::printf("%-8s %s (%.1f s)\n", e.status.c_str(), e.mesh.c_str(), e.seconds);
+      std::fflush(stdout);
+    }
+  });
+  if (!a.quiet)
+    std::printf("%zu meshes, %zu failed; summary: %s/summary.csv\n", entries.size(), failed,
+                a.out_dir.c_str());
+  return failed ? 1 : 0;
+}
+
+jt::cli::RegisterCommand reg{
+    "tune-all", "tune every mesh in a folder (recursively): one report each plus summary.csv",
+    [](CLI::App& app) {
+      auto a = std::make_shared<TuneAllArgs>();
+      app.add_option("dir", a->dir, "folder of meshes")->required();
+      app.add_option("--out-dir", a->out_dir, "where reports and summary.csv go")->required();
+      app.add_option("--jobs", a->jobs, "meshes tuned at once")->capture_default_str();
+      app.add_option("--threshold", a->threshold, "JOD budget: accept JOD >= -threshold")
+          ->capture_default_str();
+      app.add_option("--search", a->search, "smart or exhaustive")
+          ->check(CLI::IsMember({"smart", "exhaustive"}))
+          ->capture_default_str();
+      a->grid.add(app);
+      a->viewing.add(app);
+      app.add_flag("--quiet", a->quiet, "only errors");
+      return [a]() { return run_tune_all(*a); };
+    }};
+
+}  // namespace

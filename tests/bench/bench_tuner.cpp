@@ -1,0 +1,57 @@
+// `tune` on nefertiti.obj (100K triangles), default grid, smart and exhaustive search: the issue's
+// targets are < 15 s and < 60 s on the 2-core machine. Loading is outside the timing.
+#include <benchmark/benchmark.h>
+
+#include <memory>
+
+#include "core/mesh_io.h"
+#include "support/test_support.h"
+#include "tuner/tune.h"
+
+namespace {
+
+const jt::Mesh* nefertiti() {
+  static std::unique_ptr<jt::Mesh> mesh;
+  if (!mesh) {
+    const auto dir = jt::test::shared_dir();
+    if (dir.empty()) return nullptr;
+    mesh = std::make_unique<jt::Mesh>(jt::load_mesh((dir / "meshes" / "nefertiti.obj").string()).mesh);
+  }
+  return mesh.get();
+}
+
+void run(benchmark::State& state, jt::tuner::SearchMode mode) {
+  const jt::Mesh* mesh = nefertiti();
+  if (!mesh) {
+    state.SkipWithError("../shared is absent: nefertiti.obj not available");
+    return;
+  }
+  jt::tuner::TuneOptions options;
+  options.search.mode = mode;
+  std::size_t scored = 0, bytes = 0;
+  double jod = 0.0;
+  for (auto _ : state) {
+    const jt::tuner::TuneRun run = jt::tuner::tune(*mesh, options);
+    scored = run.result.candidates.size();
+    if (run.result.chosen) {
+      bytes = run.result.candidates[*run.result.chosen].bytes;
+      jod = run.result.candidates[*run.result.chosen].judgement.jod;
+    }
+    state.counters["levels_s"] = run.result.timings.levels;
+    state.counters["encode_s"] = run.result.timings.encode;
+    state.counters["scoring_s"] = run.result.timings.scoring;
+  }
+  state.counters["scored"] = double(scored);
+  state.counters["chosen_bytes"] = double(bytes);
+  state.counters["chosen_jod"] = jod;
+}
+
+void BM_TuneNefertitiSmart(benchmark::State& state) { run(state, jt::tuner::SearchMode::Smart); }
+void BM_TuneNefertitiExhaustive(benchmark::State& state) { run(state, jt::tuner::SearchMode::Exhaustive); }
+
+BENCHMARK(BM_TuneNefertitiSmart)->Unit(benchmark::kSecond)->Iterations(1)->UseRealTime();
+BENCHMARK(BM_TuneNefertitiExhaustive)->Unit(benchmark::kSecond)->Iterations(1)->UseRealTime();
+
+}  // namespace
+
+BENCHMARK_MAIN();

@@ -1,0 +1,195 @@
+#include "tuner/candidate_grid.h"
+
+#include <tbb/parallel_for.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <sstream>
+#include <stdexcept>
+
+namespace jt::tuner {
+
+namespace {
+double seconds_since(std::chrono::steady_clock::time_point start) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+int parse_int(const std::string& s, const std::string& what) {
+  std::size_t used = 0;
+  int v = 0;
+  try {
+    v = std::stoi(s, &used);
+  } catch (const std::exception&) {
+    used = 0;
+  }
+  if (used == 0 || used != s.size())
+    throw std::runtime_error("bad " + what + " '" + s + "' (expected an integer)");
+  return v;
+}
+
+std::vector<std::string> split(const std::string& text, char sep) {
+  std::vector<std::string> parts;
+  std::stringstream in(text);
+  for (std::string part; std::getline(in, part, sep);) parts.push_back(part);
+  return parts;
+}
+}  // namespace
+
+Container parse_container(const std::string& name) {
+  if (name == "glb") return Container::Glb;
+  if (name == "drc") return Container::Drc;
+  throw std::runtime_error("unknown container '" + name + "' (expected glb or drc)");
+}
+
+std::string to_string(Container container) { return container == Container::Glb ? "glb" : "drc"; }
+
+std::vector<int> parse_qp_list(const std::string& text) {
+  std::vector<int> qps;
+  if (text.find(':') != std::string::npos) {
+    const auto parts = split(text, ':');
+    if (parts.size() < 2 || parts.size() > 3)
+      throw std::runtime_error("bad qp range '" + text + "' (expected FIRST:LAST or FIRST:LAST:STEP)");
+    const int first = parse_int(parts[0], "qp"), last = parse_int(parts[1], "qp");
+    const int step = parts.size() == 3 ? parse_int(parts[2], "qp step") : 1;
+    if (step <= 0 || last < first)
+      throw std::runtime_error("bad qp range '" + text + "' (needs FIRST <= LAST and STEP > 0)");
+    for (int q = first; q <= last; q += step) qps.push_back(q);
+  } else {
+    for (const auto& part : split(text, ',')) qps.push_back(parse_int(part, "qp"));
+  }
+  for (int q : qps)
+    if (q < 1 || q > 30) throw std::runtime_error("qp " + std::to_string(q) + " is outside 1..30");
+  std::sort(qps.begin(), qps.end());
+  qps.erase(std::unique(qps.begin(), qps.end()), qps.end());
+  if (qps.empty()) throw std::runtime_error("empty qp list '" + text + "'");
+  return qps;
+}
+
+std::vector<double> parse_ratio_list(const std::string& text) {
+  std::vector<double> ratios;
+  for (const auto& part : split(text, ',')) {
+    std::size_t used = 0;
+    double r = 0;
+    try {
+      r = std::stod(part, &used);
+    } catch (const std::exception&) {
+      used = 0;
+    }
+    if (used == 0 || used != part.size() || !(r > 0.0) || r > 1.0)
+      throw std::runtime_error("bad ratio '" + part + "' (expected a number in (0, 1])");
+    ratios.push_back(r);
+  }
+  std::sort(ratios.rbegin(), ratios.rend());
+  ratios.erase(std::unique(ratios.begin(), ratios.end()), ratios.end());
+  if (ratios.empty()) throw std::runtime_error("empty ratio list '" + text + "'");
+  return ratios;
+}
+
+CandidateGrid::CandidateGrid(const Mesh& original, const GridOptions& options,
+                             const retarget::Viewing& viewing, double threshold)
+    : options_(options),
+      viewing_(viewing),
+      threshold_(threshold),
+      original_(original),
+      original_faces_(original.num_faces()) {
+  if (original.num_faces() == 0) throw std::runtime_error("mesh has no faces");
+  if (options_.qps.empty() || options_.ratios.empty())
+    throw std::runtime_error("empty candidate grid (no qp or no ratio)");
+
+  auto start = std::chrono::steady_clock::now();
+  levels_ = lod::simplify_chain(original, options_.ratios, options_.simplify);
+  levels_seconds = seconds_since(start);
+
+  start = std::chrono::steady_clock::now();
+  const std::size_t n = levels_.size() * options_.qps.size();
+  encoded_.resize(n);
+  tbb::parallel_for(std::size_t(0), n, [&](std::size_t i) {
+    codecs::EncodeOptions e = options_.encode;
+    e.qp = options_.qps[i % options_.qps.size()];
+    encoded_[i] = codecs::encode(levels_[i / options_.qps.size()].mesh, e);
+  });
+  encode_seconds = seconds_since(start);
+
+  start = std::chrono::steady_clock::now();
+  scorer_ = std::make_unique<ReferenceScorer>(original, options_.metric);
+  reference_seconds = seconds_since(start);
+
+  records_.resize(n);
+  done_.assign(n, 0);
+}
+
+CandidateGrid::~CandidateGrid() = default;
+
+std::size_t CandidateGrid::bytes(const GridIndex& c) const {
+  const codecs::Encoded& e = encoded_[at(c)];
+  return options_.container == Container::Glb ? e.glb_bytes : e.drc_bytes;
+}
+
+retarget::CandidateKind CandidateGrid::kind_of(std::size_t level) const {
+  // A level that kept every triangle is the original geometry: only quantization changed it.
+  return levels_[level].faces == original_faces_ ? retarget::CandidateKind::Quantization
+                                                 : retarget::CandidateKind::Both;
+}
+
+CandidateRecord CandidateGrid::score(const codecs::Encoded& encoded, retarget::CandidateKind kind) const {
+  const auto start = std::chrono::steady_clock::now();
+  CandidateRecord r;
+  r.faces = encoded.decoded.num_faces();
+  r.vertices = encoded.decoded.num_vertices();
+  r.glb_bytes = encoded.glb_bytes;
+  r.drc_bytes = encoded.drc_bytes;
+  r.bytes = options_.container == Container::Glb ? r.glb_bytes : r.drc_bytes;
+  r.metrics = scorer_->measure(encoded.decoded);
+  r.judgement = judge(r.metrics, kind, viewing_, options_.distance_model);
+  r.within_budget = r.judgement.jod >= -threshold_;
+  r.seconds = seconds_since(start);
+  return r;
+}
+
+std::vector<double> CandidateGrid::evaluate(const std::vector<GridIndex>& batch) {
+  const auto start = std::chrono::steady_clock::now();
+  tbb::parallel_for(std::size_t(0), batch.size(), [&](std::size_t k) {
+    const std::size_t i = at(batch[k]);
+    CandidateRecord r = score(encoded_[i], kind_of(batch[k].level));
+    r.level = batch[k].level;
+    r.ratio = levels_[batch[k].level].ratio;
+    r.qp = options_.qps[batch[k].qp_index];
+    records_[i] = std::move(r);
+    done_[i] = 1;
+  });
+  scoring_seconds += seconds_since(start);
+  std::vector<double> jods;
+  for (const auto& c : batch) jods.push_back(records_[at(c)].judgement.jod);
+  return jods;
+}
+
+CandidateRecord CandidateGrid::score_full_resolution(int qp) {
+  if (kind_of(0) == retarget::CandidateKind::Quantization) {
+    const auto it = std::find(options_.qps.begin(), options_.qps.end(), qp);
+    if (it != options_.qps.end()) {
+      const GridIndex c{0, std::size_t(it - options_.qps.begin())};
+      if (!evaluated(c)) evaluate({c});
+      return record(c);
+    }
+  }
+  // Not in the grid, or the grid has no full-resolution level: encode the original itself.
+  codecs::EncodeOptions e = options_.encode;
+  e.qp = qp;
+  const auto start = std::chrono::steady_clock::now();
+  const codecs::Encoded encoded = codecs::encode(original_, e);
+  CandidateRecord r = score(encoded, retarget::CandidateKind::Quantization);
+  r.level = 0;
+  r.ratio = 1.0;
+  r.qp = qp;
+  scoring_seconds += seconds_since(start);
+  return r;
+}
+
+void CandidateGrid::write(const GridIndex& c, const std::string& path) const {
+  codecs::EncodeOptions e = options_.encode;
+  e.qp = options_.qps[c.qp_index];
+  codecs::write_encoded(levels_[c.level].mesh, e, path);
+}
+
+}  // namespace jt::tuner

@@ -1,0 +1,95 @@
+// The real candidates: every QEM level × every Draco qp, encoded and decoded up front (bytes are
+// cheap), scored with the metrics only when the search asks (scores are not).
+#pragma once
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "codecs/draco_codec.h"
+#include "lod/simplify.h"
+#include "retarget/model.h"
+#include "tuner/scorer.h"
+#include "tuner/search.h"
+
+namespace jt::tuner {
+
+enum class Container { Glb, Drc };
+Container parse_container(const std::string& name);  // "glb" | "drc"
+std::string to_string(Container container);
+
+struct GridOptions {
+  std::vector<double> ratios = {1, 0.5, 0.25, 0.125, 0.0625};
+  std::vector<int> qps = {6, 7, 8, 9, 10, 11, 12, 13, 14, 15, 16};
+  MetricChoice metric = MetricChoice::Both;
+  Container container = Container::Glb;
+  retarget::DistanceModel distance_model = retarget::DistanceModel::Fitted;
+  codecs::EncodeOptions encode;  // everything but qp (normals, texcoords, speed)
+  lod::SimplifyOptions simplify;
+};
+
+// Parses "6:16", "6:16:2" or "8,11,14" into ascending, distinct qps in 1..30.
+std::vector<int> parse_qp_list(const std::string& text);
+// Parses "1,0.5,0.25" into distinct ratios in (0, 1], sorted descending.
+std::vector<double> parse_ratio_list(const std::string& text);
+
+struct CandidateRecord {
+  std::size_t level = 0;
+  double ratio = 1.0;  // the level's requested ratio
+  int qp = 0;
+  std::size_t faces = 0, vertices = 0;  // of the decoded candidate
+  std::size_t bytes = 0;                // in the chosen container
+  std::size_t glb_bytes = 0, drc_bytes = 0;
+  MetricValues metrics;
+  Judgement judgement;
+  bool within_budget = false;
+  double seconds = 0.0;  // decoding is done up front; this is the metrics' time
+};
+
+class CandidateGrid : public CandidateEvaluator {
+ public:
+  // Builds the levels (one decimation chain), encodes every candidate (in parallel) and prepares
+  // the reference side of the metrics on `original`.
+  CandidateGrid(const Mesh& original, const GridOptions& options, const retarget::Viewing& viewing,
+                double threshold);
+  ~CandidateGrid() override;
+
+  std::size_t num_levels() const override { return levels_.size(); }
+  std::size_t num_qps() const override { return options_.qps.size(); }
+  std::size_t bytes(const GridIndex& c) const override;
+  // Scores the batch in parallel, keeping each candidate's record.
+  std::vector<double> evaluate(const std::vector<GridIndex>& batch) override;
+
+  bool evaluated(const GridIndex& c) const { return done_[at(c)]; }
+  const CandidateRecord& record(const GridIndex& c) const { return records_[at(c)]; }
+  // A full-resolution candidate at any qp, in the grid or not (the baselines), scored on demand.
+  CandidateRecord score_full_resolution(int qp);
+  const lod::LodLevel& level(std::size_t i) const { return levels_[i]; }
+  const GridOptions& options() const { return options_; }
+  const ReferenceScorer& scorer() const { return *scorer_; }
+  const Mesh& original() const { return original_; }
+  // Writes a candidate (re-encoded with the same settings, so the bytes are the ones reported) as
+  // .glb or .drc by extension, through a temporary file and a rename.
+  void write(const GridIndex& c, const std::string& path) const;
+
+  double levels_seconds = 0, encode_seconds = 0, reference_seconds = 0, scoring_seconds = 0;
+
+ private:
+  std::size_t at(const GridIndex& c) const { return c.level * options_.qps.size() + c.qp_index; }
+  // Metrics and JOD of one decoded candidate; the caller fills in level, ratio and qp.
+  CandidateRecord score(const codecs::Encoded& encoded, retarget::CandidateKind kind) const;
+  retarget::CandidateKind kind_of(std::size_t level) const;
+
+  GridOptions options_;
+  retarget::Viewing viewing_;
+  double threshold_;
+  Mesh original_;
+  std::size_t original_faces_;
+  std::vector<lod::LodLevel> levels_;
+  std::vector<codecs::Encoded> encoded_;  // at(level, qp)
+  std::vector<CandidateRecord> records_;
+  std::vector<char> done_;
+  std::unique_ptr<ReferenceScorer> scorer_;
+};
+
+}  // namespace jt::tuner

@@ -1,0 +1,76 @@
+// `jodtune lod`: levels of detail with the distances at which each may replace the previous one,
+// from the inverse of the retargeting model, in engine terms too (Unity, Unreal).
+#pragma once
+
+#include <nlohmann/json.hpp>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "codecs/draco_codec.h"
+#include "lod/simplify.h"
+#include "tuner/scorer.h"
+#include "tuner/viewing_spec.h"
+
+namespace jt::tuner {
+
+// cumulative (the paper's): JOD(L0 → Li) ≥ −i·δ; step: JOD(L(i−1) → Li) ≥ −δ.
+enum class SwapCriterion { Cumulative, Step };
+SwapCriterion parse_swap_criterion(const std::string& name);
+std::string to_string(SwapCriterion criterion);
+
+struct LodTableOptions {
+  std::vector<double> ratios = {1, 0.5, 0.25, 0.125, 0.0625, 0.03125};
+  // No value: levels ship uncompressed. A value: every level at that qp.
+  std::optional<int> qp;
+  // --qp auto: per level, the cheapest of these qps within budget at the level's swap distance.
+  bool qp_auto = false;
+  std::vector<int> auto_qps = {6, 7, 8, 9, 10, 11, 12, 13, 14, 15, 16};
+  SwapCriterion criterion = SwapCriterion::Cumulative;
+  double threshold = 0.7;  // δ: the paper found 0.7 JOD matched an artist's choices for popping
+  MetricChoice metric = MetricChoice::Both;
+  // fov and display fov are the camera's; the resolved viewing is the closest one expected, used
+  // to choose level 0's qp under --qp auto.
+  ViewingSpec viewing;
+  retarget::DistanceModel distance_model = retarget::DistanceModel::Fitted;
+  codecs::EncodeOptions encode;
+  lod::SimplifyOptions simplify;
+};
+
+struct LodRow {
+  std::size_t level = 0;
+  double ratio = 1.0;
+  std::size_t faces = 0, vertices = 0;
+  int qp = 0;                  // 0: uncompressed
+  std::size_t bytes = 0;       // GLB as shipped
+  MetricValues metrics;        // against L0 (cumulative) or the previous level (step); L0: vs original
+  double budget = 0.0;         // the JOD budget this level's swap is held to
+  double swap_distance = 0.0;  // scene units; 0 for level 0
+  std::optional<double> screen_fraction;  // object half-height / screen half-height at the swap
+  double unity_transition_height = 1.0;   // Unity LODGroup screen-relative height at the swap
+  double unreal_screen_size = 1.0;        // Unreal LOD screen size at the swap
+  std::optional<double> jod_at_swap;      // the prediction at the swap distance
+  std::string decided_by;                 // metric that set the distance
+  std::string file;                       // set when written
+  Mesh mesh;                              // the level as shipped (decoded when encoded): what the metrics saw
+  Mesh source;                            // the simplified level before encoding: what the writer encodes
+};
+
+struct LodTable {
+  double me = 0.0, bounding_radius = 0.0;
+  std::vector<LodRow> levels;
+  double seconds = 0.0;
+};
+
+LodTable build_lod_table(const Mesh& mesh, const LodTableOptions& options);
+
+// Writes one GLB per level (level_<i>.glb, Draco-compressed when the level has a qp) and lod.json;
+// fills in each row's file. Returns the lod.json object.
+nlohmann::json write_lod_dir(LodTable& table, const LodTableOptions& options, const std::string& dir);
+
+// {"levels": [{"level", "ratio", "faces", "bytes", "file", "swap_distance", "screen_fraction",
+//   "unity_transition_height", "unreal_screen_size", "jod_at_swap", ...}], "threshold",
+//   "criterion", "viewing"}
+nlohmann::json lod_json(const LodTable& table, const LodTableOptions& options);
+
+}  // namespace jt::tuner

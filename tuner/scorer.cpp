@@ -1,0 +1,65 @@
+#include "tuner/scorer.h"
+
+#include <cmath>
+#include <stdexcept>
+
+#include "metric/fmpd.h"
+#include "metric/msdm2.h"
+
+namespace jt::tuner {
+
+MetricChoice parse_metric_choice(const std::string& name) {
+  if (name == "both" || name == "msdm2,fmpd" || name == "fmpd,msdm2") return MetricChoice::Both;
+  if (name == "msdm2") return MetricChoice::Msdm2;
+  if (name == "fmpd") return MetricChoice::Fmpd;
+  throw std::runtime_error("unknown metric '" + name + "' (expected msdm2, fmpd or both)");
+}
+
+std::string to_string(MetricChoice choice) {
+  switch (choice) {
+    case MetricChoice::Msdm2:
+      return "msdm2";
+    case MetricChoice::Fmpd:
+      return "fmpd";
+    case MetricChoice::Both:
+      break;
+  }
+  return "msdm2,fmpd";
+}
+
+ReferenceScorer::ReferenceScorer(const Mesh& reference, MetricChoice choice) : choice_(choice) {
+  const Mesh geometry = reference.geometry_only();
+  if (choice != MetricChoice::Fmpd) msdm2_ = std::make_unique<metric::Msdm2Reference>(geometry);
+  if (choice != MetricChoice::Msdm2) fmpd_ = std::make_unique<metric::FmpdReference>(geometry);
+}
+
+ReferenceScorer::~ReferenceScorer() = default;
+ReferenceScorer::ReferenceScorer(ReferenceScorer&&) noexcept = default;
+ReferenceScorer& ReferenceScorer::operator=(ReferenceScorer&&) noexcept = default;
+
+MetricValues ReferenceScorer::measure(const Mesh& test) const {
+  MetricValues values;
+  if (msdm2_) values.msdm2 = metric::msdm2(*msdm2_, test).symmetric;
+  if (fmpd_) values.fmpd = metric::fmpd(*fmpd_, test).value;
+  return values;
+}
+
+Judgement judge(const MetricValues& values, retarget::CandidateKind kind, const retarget::Viewing& viewing,
+                retarget::DistanceModel model, const retarget::TypeTable& types) {
+  Judgement j;
+  j.has_msdm2 = std::isfinite(values.msdm2);
+  j.has_fmpd = std::isfinite(values.fmpd);
+  if (!j.has_msdm2 && !j.has_fmpd) throw std::logic_error("judge: no metric value to predict from");
+  if (j.has_msdm2) j.msdm2 = retarget::predict_candidate("MSDM2", kind, values.msdm2, viewing, model, types);
+  if (j.has_fmpd) j.fmpd = retarget::predict_candidate("FMPD", kind, values.fmpd, viewing, model, types);
+  const bool msdm2_decides =
+      j.has_msdm2 && (!j.has_fmpd || std::fabs(j.msdm2.decided.jod) >= std::fabs(j.fmpd.decided.jod));
+  const retarget::JodPrediction& decided = msdm2_decides ? j.msdm2.decided : j.fmpd.decided;
+  j.jod = decided.jod;
+  j.decided_metric = msdm2_decides ? "msdm2" : "fmpd";
+  j.decided_type = decided.type;
+  j.extrapolated = decided.extrapolated;
+  return j;
+}
+
+}  // namespace jt::tuner

@@ -1,0 +1,63 @@
+// Scoring a candidate mesh against one prepared reference with MSDM2 and FMPD, and turning the
+// metric values into a JOD prediction with the retargeting model.
+#pragma once
+
+#include <limits>
+#include <memory>
+#include <string>
+
+#include "core/mesh.h"
+#include "retarget/model.h"
+
+namespace jt::metric {
+class Msdm2Reference;
+class FmpdReference;
+}  // namespace jt::metric
+
+namespace jt::tuner {
+
+// Which metrics decide. Both: the larger |JOD| of the two predictions (retarget's rule).
+enum class MetricChoice { Both, Msdm2, Fmpd };
+MetricChoice parse_metric_choice(const std::string& name);  // "both" | "msdm2,fmpd" | "msdm2" | "fmpd"
+std::string to_string(MetricChoice choice);
+
+struct MetricValues {
+  double msdm2 = std::numeric_limits<double>::quiet_NaN();  // symmetric MSDM2
+  double fmpd = std::numeric_limits<double>::quiet_NaN();
+};
+
+// The reference side of every metric, computed once; measure() is const and thread-safe, so
+// candidates are scored concurrently against one ReferenceScorer.
+class ReferenceScorer {
+ public:
+  ReferenceScorer(const Mesh& reference, MetricChoice choice);
+  ~ReferenceScorer();
+  ReferenceScorer(ReferenceScorer&&) noexcept;
+  ReferenceScorer& operator=(ReferenceScorer&&) noexcept;
+
+  MetricValues measure(const Mesh& test) const;
+  MetricChoice choice() const { return choice_; }
+
+ private:
+  MetricChoice choice_;
+  std::unique_ptr<metric::Msdm2Reference> msdm2_;
+  std::unique_ptr<metric::FmpdReference> fmpd_;
+};
+
+// Both metrics' predictions and the one that decided.
+struct Judgement {
+  bool has_msdm2 = false, has_fmpd = false;
+  retarget::CandidateJod msdm2, fmpd;
+  double jod = 0.0;            // the deciding prediction, ≤ 0
+  std::string decided_metric;  // "msdm2" | "fmpd"
+  std::string decided_type;    // the Geo-metric distortion type whose parameters decided
+  bool extrapolated = false;   // the deciding prediction is outside its calibrated range
+};
+
+// Quantized only → quantization parameters; simplified (and quantized) → both types, larger |JOD|;
+// both metrics → larger |JOD|, MSDM2 first on a tie.
+Judgement judge(const MetricValues& values, retarget::CandidateKind kind, const retarget::Viewing& viewing,
+                retarget::DistanceModel model = retarget::DistanceModel::Fitted,
+                const retarget::TypeTable& types = retarget::TypeTable{});
+
+}  // namespace jt::tuner

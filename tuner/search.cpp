@@ -1,0 +1,196 @@
+#include "tuner/search.h"
+
+#include <algorithm>
+#include <limits>
+#include <stdexcept>
+
+namespace jt::tuner {
+
+SearchMode parse_search_mode(const std::string& name) {
+  if (name == "smart") return SearchMode::Smart;
+  if (name == "exhaustive") return SearchMode::Exhaustive;
+  throw std::runtime_error("unknown search mode '" + name + "' (expected smart or exhaustive)");
+}
+
+std::string to_string(SearchMode mode) { return mode == SearchMode::Smart ? "smart" : "exhaustive"; }
+
+bool cheaper_candidate(std::size_t bytes_a, double jod_a, const GridIndex& a, std::size_t bytes_b,
+                       double jod_b, const GridIndex& b) {
+  if (bytes_a != bytes_b) return bytes_a < bytes_b;
+  if (jod_a != jod_b) return jod_a > jod_b;
+  if (a.level != b.level) return a.level < b.level;
+  return a.qp_index < b.qp_index;
+}
+
+namespace {
+
+enum class State : unsigned char { Unknown, Evaluated, ImpliedFail };
+
+// The grid's bookkeeping as flat arrays indexed level·num_qps + qp_index.
+class Grid {
+ public:
+  Grid(CandidateEvaluator& evaluator, const SearchOptions& options)
+      : ev_(evaluator),
+        opt_(options),
+        levels_(evaluator.num_levels()),
+        qps_(evaluator.num_qps()),
+        state_(levels_ * qps_, State::Unknown),
+        jod_(levels_ * qps_, 0.0),
+        exhaustive_(levels_, false) {}
+
+  std::size_t at(const GridIndex& c) const { return c.level * qps_ + c.qp_index; }
+  GridIndex index(std::size_t i) const { return {i / qps_, i % qps_}; }
+  std::size_t size() const { return state_.size(); }
+  bool passes(std::size_t i) const { return jod_[i] >= -opt_.threshold; }
+
+  void run(const std::vector<GridIndex>& batch) {
+    if (batch.empty()) return;
+    const std::vector<double> jods = ev_.evaluate(batch);
+    if (jods.size() != batch.size())
+      throw std::logic_error("candidate evaluator returned the wrong number of scores");
+    for (std::size_t k = 0; k < batch.size(); ++k) {
+      const std::size_t i = at(batch[k]);
+      state_[i] = State::Evaluated;
+      jod_[i] = jods[k];
+      result_.evaluated.push_back(batch[k]);
+      result_.jods.push_back(jods[k]);
+    }
+    ++result_.rounds;
+  }
+
+  // b dominates a when b is at least as fine and has at least as many bits: the assumption is that
+  // JOD(a) ≤ JOD(b) then.
+  static bool dominates(const GridIndex& b, const GridIndex& a) {
+    return b.level <= a.level && b.qp_index >= a.qp_index;
+  }
+
+  // Records every evaluated pair that breaks the assumption by more than the margin; their levels
+  // are searched exhaustively from then on and no longer used for inference.
+  void check_monotonicity() {
+    result_.violations.clear();
+    const auto& ev = result_.evaluated;
+    for (std::size_t x = 0; x < ev.size(); ++x)
+      for (std::size_t y = 0; y < ev.size(); ++y) {
+        if (x == y || !dominates(ev[y], ev[x])) continue;
+        const double worse = jod_[at(ev[x])], better = jod_[at(ev[y])];
+        if (worse > better + opt_.margin) {
+          result_.violations.push_back({ev[x], ev[y], worse, better});
+          exhaustive_[ev[x].level] = true;
+          exhaustive_[ev[y].level] = true;
+        }
+      }
+  }
+
+  // Recomputed from scratch each round, because a level that turned exhaustive invalidates what was
+  // inferred from or about it.
+  void infer_failures() {
+    for (std::size_t i = 0; i < size(); ++i)
+      if (state_[i] == State::ImpliedFail) state_[i] = State::Unknown;
+    for (std::size_t b = 0; b < size(); ++b) {
+      if (state_[b] != State::Evaluated || exhaustive_[index(b).level]) continue;
+      if (jod_[b] >= -opt_.threshold - opt_.margin) continue;  // not a clear failure
+      const GridIndex gb = index(b);
+      for (std::size_t level = gb.level; level < levels_; ++level) {
+        if (exhaustive_[level]) continue;
+        for (std::size_t q = 0; q <= gb.qp_index; ++q) {
+          const std::size_t a = at({level, q});
+          if (state_[a] == State::Unknown) state_[a] = State::ImpliedFail;
+        }
+      }
+    }
+  }
+
+  std::optional<std::size_t> best_passing() const {
+    std::optional<std::size_t> best;
+    for (std::size_t i = 0; i < size(); ++i) {
+      if (state_[i] != State::Evaluated || !passes(i)) continue;
+      if (!best || cheaper_candidate(ev_.bytes(index(i)), jod_[i], index(i), ev_.bytes(index(*best)),
+                                     jod_[*best], index(*best)))
+        best = i;
+    }
+    return best;
+  }
+
+  // Unknown candidates that could still beat (or tie) the best one found: one bisection probe per
+  // level, or all of them on levels that fell back to exhaustive.
+  std::vector<GridIndex> next_batch() const {
+    const auto best = best_passing();
+    const std::size_t limit = best ? ev_.bytes(index(*best)) : std::numeric_limits<std::size_t>::max();
+    std::vector<GridIndex> batch;
+    for (std::size_t level = 0; level < levels_; ++level) {
+      std::vector<std::size_t> open;
+      for (std::size_t q = 0; q < qps_; ++q) {
+        const GridIndex c{level, q};
+        if (state_[at(c)] == State::Unknown && ev_.bytes(c) <= limit) open.push_back(q);
+      }
+      if (open.empty()) continue;
+      if (exhaustive_[level]) {
+        for (std::size_t q : open) batch.push_back({level, q});
+      } else {
+        batch.push_back({level, open[open.size() / 2]});
+      }
+    }
+    return batch;
+  }
+
+  SearchResult finish() {
+    result_.chosen.reset();
+    if (const auto best = best_passing()) result_.chosen = index(*best);
+    if (!result_.chosen) {
+      std::optional<std::size_t> top;
+      for (std::size_t i = 0; i < size(); ++i) {
+        if (state_[i] != State::Evaluated) continue;
+        if (!top || jod_[i] > jod_[*top] ||
+            (jod_[i] == jod_[*top] && ev_.bytes(index(i)) < ev_.bytes(index(*top))))
+          top = i;
+      }
+      if (top) result_.best_effort = index(*top);
+    }
+    for (std::size_t level = 0; level < levels_; ++level)
+      if (exhaustive_[level]) result_.exhaustive_levels.push_back(level);
+    return std::move(result_);
+  }
+
+  std::size_t levels() const { return levels_; }
+  std::size_t qps() const { return qps_; }
+
+ private:
+  CandidateEvaluator& ev_;
+  SearchOptions opt_;
+  std::size_t levels_, qps_;
+  std::vector<State> state_;
+  std::vector<double> jod_;
+  std::vector<bool> exhaustive_;
+  SearchResult result_;
+};
+
+}  // namespace
+
+SearchResult search(CandidateEvaluator& evaluator, const SearchOptions& options) {
+  if (!(options.threshold >= 0.0)) throw std::runtime_error("JOD threshold must be ≥ 0");
+  Grid grid(evaluator, options);
+  if (grid.size() == 0) return grid.finish();
+
+  if (options.mode == SearchMode::Exhaustive) {
+    std::vector<GridIndex> all;
+    for (std::size_t i = 0; i < grid.size(); ++i) all.push_back(grid.index(i));
+    grid.run(all);
+    return grid.finish();
+  }
+
+  // The finest qp of every level first: a level whose best version fails clearly is skipped whole,
+  // and the passing ones give a first bound on bytes that prunes the rest of the grid.
+  std::vector<GridIndex> first;
+  for (std::size_t level = 0; level < grid.levels(); ++level) first.push_back({level, grid.qps() - 1});
+  grid.run(first);
+  for (;;) {
+    grid.check_monotonicity();
+    grid.infer_failures();
+    const std::vector<GridIndex> batch = grid.next_batch();
+    if (batch.empty()) break;
+    grid.run(batch);
+  }
+  return grid.finish();
+}
+
+}  // namespace jt::tuner

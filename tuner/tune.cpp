@@ -1,0 +1,142 @@
+#include "tuner/tune.h"
+
+#include <chrono>
+#include <stdexcept>
+
+namespace jt::tuner {
+
+namespace {
+
+double seconds_since(std::chrono::steady_clock::time_point start) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+// Forwards to the grid and reports progress after each scoring round.
+class ProgressEvaluator : public CandidateEvaluator {
+ public:
+  ProgressEvaluator(CandidateGrid& grid, const std::function<void(std::size_t, std::size_t)>& cb)
+      : grid_(grid), cb_(cb) {}
+  std::size_t num_levels() const override { return grid_.num_levels(); }
+  std::size_t num_qps() const override { return grid_.num_qps(); }
+  std::size_t bytes(const GridIndex& c) const override { return grid_.bytes(c); }
+  std::vector<double> evaluate(const std::vector<GridIndex>& batch) override {
+    auto jods = grid_.evaluate(batch);
+    scored_ += batch.size();
+    if (cb_) cb_(scored_, grid_.num_levels() * grid_.num_qps());
+    return jods;
+  }
+
+ private:
+  CandidateGrid& grid_;
+  const std::function<void(std::size_t, std::size_t)>& cb_;
+  std::size_t scored_ = 0;
+};
+
+Baseline make_baseline(const std::string& name, const std::string& description, const CandidateRecord& r) {
+  Baseline b;
+  b.name = name;
+  b.description = description;
+  b.qp = r.qp;
+  b.bytes = r.bytes;
+  b.jod = r.judgement.jod;
+  b.metrics = r.metrics;
+  b.within_budget = r.within_budget;
+  return b;
+}
+
+}  // namespace
+
+TuneRun tune(const Mesh& mesh, const TuneOptions& options) {
+  const auto start = std::chrono::steady_clock::now();
+  TuneRun run;
+  TuneResult& out = run.result;
+  out.vertices = mesh.num_vertices();
+  out.faces = mesh.num_faces();
+  out.me = object_half_size(mesh);
+  if (!(out.me > 0.0)) throw std::runtime_error("mesh has a degenerate bounding box");
+  out.viewing = options.viewing.resolve(out.me);
+
+  run.grid = std::make_unique<CandidateGrid>(mesh, options.grid, out.viewing, options.search.threshold);
+  CandidateGrid& grid = *run.grid;
+  out.levels = grid.num_levels();
+  out.grid_size = grid.num_levels() * grid.num_qps();
+  ProgressEvaluator evaluator(grid, options.progress);
+  out.search = search(evaluator, options.search);
+
+  const auto baseline_start = std::chrono::steady_clock::now();
+  const double scoring_before = grid.scoring_seconds;
+  out.baselines.push_back(make_baseline("draco_default_qp11",
+                                        "Draco's default position quantization (11 bits), full resolution",
+                                        grid.score_full_resolution(11)));
+  out.baselines.push_back(
+      make_baseline("gltfpack_default_14bit",
+                    "gltfpack's default 14 position bits, encoded with Draco at qp 14, full resolution",
+                    grid.score_full_resolution(14)));
+  Baseline raw;
+  raw.name = "uncompressed";
+  raw.description = "the original as an uncompressed GLB (float32 positions, uint32 indices)";
+  raw.bytes = codecs::uncompressed_glb_size(mesh);
+  out.baselines.push_back(raw);
+  out.timings.baselines = seconds_since(baseline_start) - (grid.scoring_seconds - scoring_before);
+
+  // Every scored grid candidate: the search's, then any the baselines added. The choice is made
+  // over all of them with the same rule, so a baseline score can only confirm or improve it.
+  out.candidate_index = out.search.evaluated;
+  for (std::size_t l = 0; l < grid.num_levels(); ++l)
+    for (std::size_t q = 0; q < grid.num_qps(); ++q) {
+      const GridIndex c{l, q};
+      if (!grid.evaluated(c)) continue;
+      bool listed = false;
+      for (const auto& e : out.candidate_index) listed = listed || e == c;
+      if (!listed) out.candidate_index.push_back(c);
+    }
+  for (const auto& c : out.candidate_index) out.candidates.push_back(grid.record(c));
+
+  for (std::size_t i = 0; i < out.candidates.size(); ++i) {
+    const CandidateRecord& r = out.candidates[i];
+    if (!r.within_budget) continue;
+    if (!out.chosen) {
+      out.chosen = i;
+      continue;
+    }
+    const CandidateRecord& b = out.candidates[*out.chosen];
+    if (cheaper_candidate(r.bytes, r.judgement.jod, out.candidate_index[i], b.bytes, b.judgement.jod,
+                          out.candidate_index[*out.chosen]))
+      out.chosen = i;
+  }
+  out.within_budget = out.chosen.has_value();
+  if (!out.chosen) {
+    for (std::size_t i = 0; i < out.candidates.size(); ++i) {
+      if (!out.chosen) {
+        out.chosen = i;
+        continue;
+      }
+      const CandidateRecord& r = out.candidates[i];
+      const CandidateRecord& b = out.candidates[*out.chosen];
+      if (r.judgement.jod > b.judgement.jod || (r.judgement.jod == b.judgement.jod && r.bytes < b.bytes))
+        out.chosen = i;
+    }
+  }
+
+  if (out.chosen) {
+    const std::size_t chosen_bytes = out.candidates[*out.chosen].bytes;
+    for (Baseline& b : out.baselines) {
+      b.saved_bytes = static_cast<long long>(b.bytes) - static_cast<long long>(chosen_bytes);
+      b.saved_fraction = b.bytes ? double(b.saved_bytes) / double(b.bytes) : 0.0;
+    }
+  }
+
+  out.timings.levels = grid.levels_seconds;
+  out.timings.encode = grid.encode_seconds;
+  out.timings.reference = grid.reference_seconds;
+  out.timings.scoring = grid.scoring_seconds;
+  out.timings.total = seconds_since(start);
+  return run;
+}
+
+void TuneRun::write_chosen(const std::string& path) const {
+  if (!result.chosen || !grid) throw std::runtime_error(path + ": no candidate to write");
+  grid->write(result.candidate_index[*result.chosen], path);
+}
+
+}  // namespace jt::tuner

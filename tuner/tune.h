@@ -1,0 +1,68 @@
+// `jodtune tune`: the cheapest Draco/QEM candidate whose predicted JOD is within budget.
+#pragma once
+
+#include <functional>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "tuner/candidate_grid.h"
+#include "tuner/search.h"
+#include "tuner/viewing_spec.h"
+
+namespace jt::tuner {
+
+struct TuneOptions {
+  GridOptions grid;
+  ViewingSpec viewing;
+  SearchOptions search;  // mode, threshold (JOD ≥ −threshold), margin
+  // Called after every scoring round with (candidates scored so far, grid size).
+  std::function<void(std::size_t, std::size_t)> progress;
+};
+
+// A reference point users compare against: what they would ship without the tuner.
+struct Baseline {
+  std::string name;         // "draco_default_qp11", "gltfpack_default_14bit", "uncompressed"
+  std::string description;  // one line, for reports
+  int qp = 0;               // 0 for uncompressed
+  std::size_t bytes = 0;
+  double jod = 0.0;
+  MetricValues metrics;  // NaN for uncompressed (it is the original)
+  bool within_budget = true;
+  // What the chosen candidate saves against it (negative when the baseline is smaller).
+  long long saved_bytes = 0;
+  double saved_fraction = 0.0;
+};
+
+struct TuneTimings {
+  double levels = 0, encode = 0, reference = 0, scoring = 0, baselines = 0, total = 0;
+};
+
+struct TuneResult {
+  std::size_t vertices = 0, faces = 0;
+  double me = 0.0;  // half the largest bounding-box side
+  retarget::Viewing viewing;
+  std::size_t levels = 0;     // QEM levels the chain produced (it stops when a level cannot shrink)
+  std::size_t grid_size = 0;  // levels × qps
+  std::vector<CandidateRecord> candidates;  // every scored candidate, in evaluation order
+  std::vector<GridIndex> candidate_index;   // their places in the grid
+  // Index into candidates: the cheapest within budget, or with nothing within budget the best JOD
+  // (then within_budget is false). Empty only for an empty grid.
+  std::optional<std::size_t> chosen;
+  bool within_budget = false;
+  std::vector<Baseline> baselines;
+  SearchResult search;
+  TuneTimings timings;
+};
+
+// The grid stays alive so the chosen candidate can be written.
+struct TuneRun {
+  TuneResult result;
+  std::unique_ptr<CandidateGrid> grid;
+  void write_chosen(const std::string& path) const;  // throws when nothing was chosen
+};
+
+TuneRun tune(const Mesh& mesh, const TuneOptions& options);
+
+}  // namespace jt::tuner

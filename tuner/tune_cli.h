@@ -1,0 +1,110 @@
+// Options shared by `jodtune tune`, `rd`, `lod` and `tune-all`, and their conversion to the tuner's
+// option structs. Header-only because only the CLI (which links CLI11) includes it.
+#pragma once
+
+#include <unistd.h>
+
+#include <CLI/CLI.hpp>
+#include <memory>
+#include <optional>
+#include <string>
+
+#include "tuner/candidate_grid.h"
+#include "tuner/tune.h"
+
+namespace jt::tuner {
+
+struct ViewingCli {
+  std::optional<double> distance, screen_fraction, visual_angle;
+  double fov = retarget::kDefaultCameraFovDeg;
+  double display_fov = retarget::kDefaultDisplayFovDeg;
+  std::string distance_model = "fitted";
+
+  void add(CLI::App& app) {
+    auto* d = app.add_option("--distance", distance,
+                             "camera distance in the mesh's units (with --fov, --display-fov)");
+    auto* s =
+        app.add_option("--screen-fraction", screen_fraction, "object half-height over screen half-height");
+    auto* a =
+        app.add_option("--visual-angle", visual_angle,
+                       "visual angle the object subtends, degrees (default 18, the study's close view)");
+    d->excludes(s)->excludes(a);
+    s->excludes(a);
+    app.add_option("--fov", fov, "camera vertical field of view, degrees")->capture_default_str();
+    app.add_option("--display-fov", display_fov,
+                   "vertical angle the whole display subtends for the viewer, degrees")
+        ->capture_default_str();
+    app.add_option("--distance-model", distance_model, "fitted (per-type exponent) or paper")
+        ->check(CLI::IsMember({"fitted", "paper"}))
+        ->capture_default_str();
+  }
+
+  ViewingSpec spec() const {
+    ViewingSpec v;
+    v.fov_deg = fov;
+    v.display_fov_deg = display_fov;
+    if (distance) {
+      v.kind = ViewingSpec::Kind::Distance;
+      v.distance = *distance;
+    } else if (screen_fraction) {
+      v.kind = ViewingSpec::Kind::ScreenFraction;
+      v.screen_fraction = *screen_fraction;
+    } else if (visual_angle) {
+      v.kind = ViewingSpec::Kind::VisualAngle;
+      v.visual_angle_deg = *visual_angle;
+    }
+    return v;
+  }
+
+  retarget::DistanceModel model() const {
+    return distance_model == "paper" ? retarget::DistanceModel::Paper : retarget::DistanceModel::Fitted;
+  }
+};
+
+// The candidate grid's options: --ratios, --qp, --metric, --container, --qn, --qt, --speed.
+struct GridCli {
+  std::string ratios = "1,0.5,0.25,0.125,0.0625";
+  std::string qp = "6:16";
+  std::string metric = "both";
+  std::string container = "glb";
+  int qn = codecs::EncodeOptions{}.qn, qt = codecs::EncodeOptions{}.qt;
+  int speed = codecs::EncodeOptions{}.speed;
+
+  void add(CLI::App& app) {
+    app.add_option("--ratios", ratios, "QEM levels as fractions of the triangles")->capture_default_str();
+    app.add_option("--qp", qp, "Draco position bits: FIRST:LAST[:STEP] or a list")->capture_default_str();
+    app.add_option("--metric", metric, "msdm2, fmpd or both (both: the larger |JOD| decides)")
+        ->capture_default_str();
+    app.add_option("--container", container, "size that counts: glb or drc")
+        ->check(CLI::IsMember({"glb", "drc"}))
+        ->capture_default_str();
+    app.add_option("--qn", qn, "Draco normal bits")->capture_default_str();
+    app.add_option("--qt", qt, "Draco texture-coordinate bits")->capture_default_str();
+    app.add_option("--speed", speed, "Draco encoder speed 0-10 (10 - compression level)")
+        ->capture_default_str();
+  }
+
+  GridOptions options(retarget::DistanceModel model) const {
+    GridOptions g;
+    g.ratios = parse_ratio_list(ratios);
+    g.qps = parse_qp_list(qp);
+    g.metric = parse_metric_choice(metric);
+    g.container = parse_container(container);
+    g.distance_model = model;
+    g.encode.qn = qn;
+    g.encode.qt = qt;
+    g.encode.speed = speed;
+    return g;
+  }
+};
+
+// A single progress line on stderr, rewritten in place; only on a terminal.
+inline std::function<void(std::size_t, std::size_t)> terminal_progress(const std::string& label, bool quiet) {
+  if (quiet || !::isatty(2)) return nullptr;
+  return [label](std::size_t done, std::size_t total) {
+    std::fprintf(stderr, "\r%s: scored %zu of %zu candidates", label.c_str(), done, total);
+    std::fflush(stderr);
+  };
+}
+
+}  // namespace jt::tuner
