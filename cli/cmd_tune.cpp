@@ -14,8 +14,7 @@ namespace {
 
 struct TuneArgs {
   std::string mesh, out, report, csv;
-  double threshold = 1.0;
-  std::string search = "smart";
+  jt::tuner::SearchCli search;
   bool best_effort = false, quiet = false, json = false;
   jt::tuner::ViewingCli viewing;
   jt::tuner::GridCli grid;
@@ -27,8 +26,7 @@ int run_tune(const TuneArgs& a) {
   TuneOptions options;
   options.grid = a.grid.options(a.viewing.model());
   options.viewing = a.viewing.spec();
-  options.search.mode = parse_search_mode(a.search);
-  options.search.threshold = a.threshold;
+  options.search = a.search.options();
   options.progress = terminal_progress("tune", a.quiet);
 
   const TuneRun run = tune(loaded.mesh, options);
@@ -48,7 +46,7 @@ int run_tune(const TuneArgs& a) {
     std::cout << tune_summary(facts, options, r);
 
   if (!r.within_budget) {
-    std::cerr << "jodtune tune: " << a.mesh << ": no candidate is within JOD -" << a.threshold
+    std::cerr << "jodtune tune: " << a.mesh << ": no candidate is within JOD -" << a.search.threshold
               << " at this viewing geometry"
               << (a.best_effort ? " (best effort: reporting the best JOD found)"
                                 : " (use --best-effort to take the best one anyway)")
@@ -63,11 +61,7 @@ jt::cli::RegisterCommand reg{
     [](CLI::App& app) {
       auto a = std::make_shared<TuneArgs>();
       app.add_option("mesh", a->mesh, "input mesh")->required();
-      app.add_option("--threshold", a->threshold, "JOD budget: accept JOD >= -threshold")
-          ->capture_default_str();
-      app.add_option("--search", a->search, "smart or exhaustive")
-          ->check(CLI::IsMember({"smart", "exhaustive"}))
-          ->capture_default_str();
+      a->search.add(app);
       a->grid.add(app);
       a->viewing.add(app);
       app.add_flag("--best-effort", a->best_effort,

@@ -12,8 +12,7 @@ namespace {
 struct TuneAllArgs {
   std::string dir, out_dir;
   unsigned jobs = 1;
-  double threshold = 1.0;
-  std::string search = "smart";
+  jt::tuner::SearchCli search;
   bool quiet = false;
   jt::tuner::ViewingCli viewing;
   jt::tuner::GridCli grid;
@@ -24,8 +23,7 @@ int run_tune_all(const TuneAllArgs& a) {
   BatchOptions o;
   o.tune.grid = a.grid.options(a.viewing.model());
   o.tune.viewing = a.viewing.spec();
-  o.tune.search.mode = parse_search_mode(a.search);
-  o.tune.search.threshold = a.threshold;
+  o.tune.search = a.search.options();
   o.out_dir = a.out_dir;
   o.jobs = a.jobs;
   std::size_t failed = 0;
@@ -51,11 +49,7 @@ jt::cli::RegisterCommand reg{
       app.add_option("dir", a->dir, "folder of meshes")->required();
       app.add_option("--out-dir", a->out_dir, "where reports and summary.csv go")->required();
       app.add_option("--jobs", a->jobs, "meshes tuned at once")->capture_default_str();
-      app.add_option("--threshold", a->threshold, "JOD budget: accept JOD >= -threshold")
-          ->capture_default_str();
-      app.add_option("--search", a->search, "smart or exhaustive")
-          ->check(CLI::IsMember({"smart", "exhaustive"}))
-          ->capture_default_str();
+      a->search.add(app);
       a->grid.add(app);
       a->viewing.add(app);
       app.add_flag("--quiet", a->quiet, "only errors");

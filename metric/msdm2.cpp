@@ -5,6 +5,7 @@
 #include <tbb/parallel_invoke.h>
 #include <tbb/parallel_reduce.h>
 
+#include <array>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
@@ -110,6 +111,11 @@ Msdm2Reference::Msdm2Reference(const Mesh& reference, Msdm2Options options)
   const auto radii = msdm2_radii(mesh_->largest_side, options_.scales).curvature;
   const auto fields = curvature_of(*mesh_, radii, std::vector<double>(radii.size(), mesh_->largest_side));
   for (std::size_t i = 0; i < radii.size(); ++i) cache_[radii[i]] = fields[i];
+  std::vector<const std::vector<double>*> field_ptrs;
+  for (const auto& f : fields) field_ptrs.push_back(f.get());
+  const auto h = msdm2_radii(mesh_->largest_side, options_.scales).neighbourhood;
+  samples_ = Msdm2SampleCache::build(mesh_->graph, mesh_->mesh.positions, field_ptrs, h.data(),
+                                     options_.scales, options_.sample_cache_bytes);
 }
 
 std::vector<Field> Msdm2Reference::curvature(const std::vector<double>& radii, double L) const {
@@ -123,9 +129,26 @@ std::vector<Field> Msdm2Reference::curvature(const std::vector<double>& radii, d
   return out;
 }
 
+namespace {
+// MLD = the mean of LD over the scales; GMD = the cube root of the mean MLD³.
+double finish_direction(std::vector<double>& ld_sum, int scales, std::vector<double>* mld) {
+  const std::size_t n = ld_sum.size();
+  for (double& x : ld_sum) x /= scales;
+  const double cubes = tbb::parallel_reduce(
+      tbb::blocked_range<std::size_t>(0, n), 0.0,
+      [&](const tbb::blocked_range<std::size_t>& r, double acc) {
+        for (std::size_t v = r.begin(); v != r.end(); ++v) acc += ld_sum[v] * ld_sum[v] * ld_sum[v];
+        return acc;
+      },
+      std::plus<double>());
+  if (mld) *mld = std::move(ld_sum);
+  return std::cbrt(cubes / static_cast<double>(n));
+}
+}  // namespace
+
 double msdm2_direction(const Msdm2Mesh& a, const Msdm2Mesh& b, const Msdm2Radii& radii,
                        const std::vector<Field>& curvature_a, const std::vector<Field>& curvature_b,
-                       std::vector<double>* mld) {
+                       std::vector<double>* mld, const Msdm2SampleCache* a_side) {
   const std::size_t n = a.mesh.num_vertices();
   const int scales = static_cast<int>(radii.curvature.size());
   // Projections are done once, not per scale.
@@ -158,6 +181,18 @@ double msdm2_direction(const Msdm2Mesh& a, const Msdm2Mesh& b, const Msdm2Radii&
                     });
 
   std::vector<double> ld_sum(n, 0.0);
+  if (a_side && a_side->num_scales() == scales) {
+    tbb::enumerable_thread_specific<std::vector<std::array<double, 3>>> buffers;
+    tbb::parallel_for(tbb::blocked_range<std::uint32_t>(0, static_cast<std::uint32_t>(n), 256),
+                      [&](const tbb::blocked_range<std::uint32_t>& r) {
+                        auto& buffer = buffers.local();
+                        for (std::uint32_t v = r.begin(); v != r.end(); ++v)
+                          for (int s = 0; s < scales; ++s)
+                            ld_sum[v] +=
+                                a_side->local_distortion(v, s, points.data(), curvature.data(), buffer);
+                      });
+    return finish_direction(ld_sum, scales, mld);
+  }
   struct Scratch {
     WalkScratch walk;
     std::vector<NeighbourhoodSample> samples[WalkScratch::kMaxRadii];
@@ -174,17 +209,7 @@ double msdm2_direction(const Msdm2Mesh& a, const Msdm2Mesh& b, const Msdm2Radii&
                         for (int s = 0; s < scales; ++s) ld_sum[v] += local_distortion(scratch.samples[s]);
                       }
                     });
-
-  for (double& x : ld_sum) x /= scales;
-  const double cubes = tbb::parallel_reduce(
-      tbb::blocked_range<std::size_t>(0, n), 0.0,
-      [&](const tbb::blocked_range<std::size_t>& r, double acc) {
-        for (std::size_t v = r.begin(); v != r.end(); ++v) acc += ld_sum[v] * ld_sum[v] * ld_sum[v];
-        return acc;
-      },
-      std::plus<double>());
-  if (mld) *mld = std::move(ld_sum);
-  return std::cbrt(cubes / static_cast<double>(n));
+  return finish_direction(ld_sum, scales, mld);
 }
 
 Msdm2Result msdm2(const Msdm2Reference& reference, const Mesh& test, bool want_maps) {
@@ -215,8 +240,8 @@ Msdm2Result msdm2(const Msdm2Reference& reference, const Msdm2Mesh& test, bool w
   Msdm2Result result;
   result.test_to_ref = msdm2_direction(test, ref, test_radii, test_at_test, ref_at_test,
                                        want_maps ? &result.test_map : nullptr);
-  result.ref_to_test =
-      msdm2_direction(ref, test, ref_radii, ref_at_ref, test_at_ref, want_maps ? &result.ref_map : nullptr);
+  result.ref_to_test = msdm2_direction(ref, test, ref_radii, ref_at_ref, test_at_ref,
+                                       want_maps ? &result.ref_map : nullptr, reference.samples());
   result.symmetric = (result.test_to_ref + result.ref_to_test) / 2;
   // The split's vertex copies count in the means but are not vertices of the caller's meshes, and
   // unreferenced input vertices take no part.
@@ -231,6 +256,9 @@ Msdm2Result msdm2(const Mesh& reference, const Mesh& test, bool want_maps, Msdm2
   // Both sides are independent until the directions: prepare them concurrently.
   std::unique_ptr<Msdm2Reference> ref;
   std::unique_ptr<Msdm2Mesh> prepared_test;
+  // A one-off comparison walks the reference's neighbourhoods once either way: caching them would
+  // only add the cost of storing them.
+  options.sample_cache_bytes = 0;
   tbb::parallel_invoke([&] { ref = std::make_unique<Msdm2Reference>(reference, options); },
                        [&] { prepared_test = std::make_unique<Msdm2Mesh>(test); });
   return msdm2(*ref, *prepared_test, want_maps);

@@ -18,6 +18,7 @@
 
 #include "core/mesh.h"
 #include "metric/mesh_graph.h"
+#include "metric/msdm2_sample_cache.h"
 #include "metric/surface_projector.h"
 
 namespace jt::metric {
@@ -25,6 +26,9 @@ namespace jt::metric {
 struct Msdm2Options {
   // Curvature radius (0.002 + 0.001·i)·L, neighbourhood radius 5× that, for i < scales (1 to 4).
   int scales = 3;
+  // Memory allowed for Msdm2Reference's cache of the ref -> test neighbourhoods (16 bytes per
+  // sample; lionstatue, 32k vertices, needs 84 MB). Above it that direction walks per candidate.
+  std::size_t sample_cache_bytes = std::size_t(512) << 20;
 };
 
 // One mesh made ready for MSDM2: unreferenced vertices dropped (the reference crashes on them),
@@ -52,8 +56,9 @@ struct Msdm2Radii {
 };
 Msdm2Radii msdm2_radii(double largest_side, int scales);
 
-// Everything that depends on the reference only, computed once: its Msdm2Mesh and its curvature
-// field at the radii of its own L (the ref -> test direction). The test -> ref direction uses radii
+// Everything that depends on the reference only, computed once: its Msdm2Mesh, its curvature
+// field at the radii of its own L and the A side of its neighbourhoods (Msdm2SampleCache), both for
+// the ref -> test direction. The test -> ref direction uses radii
 // from the TEST mesh's L, and scales both meshes' fields by it; the cached fields serve it only when
 // the test's L is bit-identical to the reference's, otherwise the reference's curvature is computed
 // for that call (Draco quantization and noise change L slightly, so that is the usual case). All methods are
@@ -67,11 +72,14 @@ class Msdm2Reference {
   // the cached ones when L is the reference's own and the radii its own, else computed now.
   std::vector<std::shared_ptr<const std::vector<double>>> curvature(const std::vector<double>& radii,
                                                                     double L) const;
+  // The ref -> test neighbourhoods' reference side; null when over options().sample_cache_bytes.
+  const Msdm2SampleCache* samples() const { return samples_.get(); }
 
  private:
   Msdm2Options options_;
   std::unique_ptr<Msdm2Mesh> mesh_;
   std::map<double, std::shared_ptr<const std::vector<double>>> cache_;  // filled in the constructor only
+  std::unique_ptr<const Msdm2SampleCache> samples_;
 };
 
 struct Msdm2Result {
@@ -90,10 +98,11 @@ Msdm2Result msdm2(const jt::Mesh& reference, const jt::Mesh& test, bool want_map
 
 // One direction A -> B with prepared meshes and their curvature fields at A's radii (one per scale,
 // on A and on B). Returns GMD(A -> B); fills `mld` (per vertex of a.mesh, split copies included)
-// when non-null.
+// when non-null. With `a_side` (built on A at these radii and curvature_a) the neighbourhoods are
+// not walked again; the result is bit-identical.
 double msdm2_direction(const Msdm2Mesh& a, const Msdm2Mesh& b, const Msdm2Radii& radii,
                        const std::vector<std::shared_ptr<const std::vector<double>>>& curvature_a,
                        const std::vector<std::shared_ptr<const std::vector<double>>>& curvature_b,
-                       std::vector<double>* mld);
+                       std::vector<double>* mld, const Msdm2SampleCache* a_side = nullptr);
 
 }  // namespace jt::metric

@@ -6,7 +6,8 @@
 namespace jt::metric {
 
 void gather_neighbourhoods(const NeighbourhoodInputs& in, std::uint32_t v, const double* h,
-                           WalkScratch& scratch, std::vector<NeighbourhoodSample>* samples) {
+                           WalkScratch& scratch, std::vector<NeighbourhoodSample>* samples,
+                           std::vector<SampleSource>* sources) {
   const PointPair* pts = in.points;
   const int k = in.num_scales;
   auto curv = [&](std::uint32_t u, int i) -> const CurvaturePair& {
@@ -22,15 +23,20 @@ void gather_neighbourhoods(const NeighbourhoodInputs& in, std::uint32_t v, const
     on_sphere[i] = std::exp(-h_sq[i] * inv_two_var[i]);
     samples[i].clear();
     samples[i].push_back({curv(v, i).a, curv(v, i).b, 1.0, 1.0});
+    if (sources) sources[i].assign(1, {v, v, 0.0});
   }
   // Crossings lie on the sphere, where the weight on A is the same for all: one exp per scale
   // instead of one per crossing (the value differs from the per-sample exp by rounding only).
   auto weight_a = [&](int i, double d_sq) {
     return std::abs(d_sq - h_sq[i]) <= 1e-12 * h_sq[i] ? on_sphere[i] : std::exp(-d_sq * inv_two_var[i]);
   };
-  auto add = [&](int i, double c1, double c2, const Vec3& at_a, const Vec3& at_b) {
-    samples[i].push_back({c1, c2, weight_a(i, (at_a - origin).squaredNorm()),
-                          std::exp(-(at_b - origin_b).squaredNorm() * inv_two_var[i])});
+  auto add = [&](int i, double c1, double c2, const Vec3& at_a, const Vec3& at_b, SampleSource source) {
+    const double w1 = weight_a(i, (at_a - origin).squaredNorm());
+    if (in.a_side_only)
+      samples[i].push_back({c1, 0.0, w1, 0.0});
+    else
+      samples[i].push_back({c1, c2, w1, std::exp(-(at_b - origin_b).squaredNorm() * inv_two_var[i])});
+    if (sources) sources[i].push_back(source);
   };
   auto position = [pts](std::uint32_t u) -> const Vec3& { return pts[u].a; };
   auto on_edge = [&](std::uint32_t p, const Spoke& s, const Vec3& edge, WalkScratch::Mask scales,
@@ -40,17 +46,17 @@ void gather_neighbourhoods(const NeighbourhoodInputs& in, std::uint32_t v, const
     for (int i = 0; i < k; ++i) {
       if (!(scales >> i & 1) || !was_clipped[i]) continue;  // unclipped: sampled when w joins
       if (full == 0.0) {
-        add(i, curv(w, i).a, curv(w, i).b, pts[w].a, pts[w].b);
+        add(i, curv(w, i).a, curv(w, i).b, pts[w].a, pts[w].b, {w, w, 0.0});
         continue;
       }
       const double t = std::sqrt(clipped[i].dot(clipped[i])) / full;
       add(i, (1 - t) * curv(p, i).a + t * curv(w, i).a, (1 - t) * curv(p, i).b + t * curv(w, i).b,
-          pts[p].a + clipped[i], pts[p].b + t * (pts[w].b - pts[p].b));
+          pts[p].a + clipped[i], pts[p].b + t * (pts[w].b - pts[p].b), {p, w, t});
     }
   };
   auto on_join = [&](std::uint32_t w, WalkScratch::Mask scales) {
     for (int i = 0; i < k; ++i)
-      if (scales >> i & 1) add(i, curv(w, i).a, curv(w, i).b, pts[w].a, pts[w].b);
+      if (scales >> i & 1) add(i, curv(w, i).a, curv(w, i).b, pts[w].a, pts[w].b, {w, w, 0.0});
   };
   nested_sphere_walk(*in.graph, in.num_vertices, position, v, h, k, scratch, clip_to_sphere_neighbourhood,
                      on_edge, on_join);
@@ -73,6 +79,10 @@ double local_distortion(const std::vector<NeighbourhoodSample>& samples) {
   }
   const double sigma1 = std::sqrt(var1 / sw1), sigma2 = std::sqrt(var2 / sw2);
   cov /= sw1;  // the reference's normalisation, kept for agreement
+  return local_distortion_from_moments(mu1, mu2, sigma1, sigma2, cov);
+}
+
+double local_distortion_from_moments(double mu1, double mu2, double sigma1, double sigma2, double cov) {
   const double lum = std::abs(mu1 - mu2) / (std::max(mu1, mu2) + 1);
   const double con = std::abs(sigma1 - sigma2) / (std::max(sigma1, sigma2) + 1);
   const double str = std::abs(sigma1 * sigma2 - cov) / (sigma1 * sigma2 + 1);

@@ -25,6 +25,14 @@ struct NeighbourhoodSample {
   double c1, c2, w1, w2;
 };
 
+// Where a sample comes from on A, which is all its B side needs: its counterpart is
+// proj(p) + t·(proj(w) - proj(p)) with matched curvature (1-t)·C_B(p) + t·C_B(w). A vertex sample is
+// stored as p = w, t = 0, for which both formulas give proj(w) and C_B(w) bit for bit.
+struct SampleSource {
+  std::uint32_t p, w;
+  double t;
+};
+
 struct NeighbourhoodInputs {
   const MeshGraph* graph = nullptr;   // A's adjacency
   const PointPair* points = nullptr;  // per A vertex
@@ -32,17 +40,25 @@ struct NeighbourhoodInputs {
   const CurvaturePair* curvature = nullptr;
   int num_scales = 1;
   std::size_t num_vertices = 0;
+  // Only the A side is wanted (Msdm2SampleCache's build): c2 and w2 are left 0, saving an exp per
+  // sample.
+  bool a_side_only = false;
 };
 
 // Gathers the samples of vertex v for each radius h[i] into samples[i] (cleared first), in one walk
 // (nested_sphere_walk): v itself; each vertex reached by an unclipped outward edge, once; and for
 // each clipped edge p -> w the crossing at t = |clipped|/|p->w|, carrying (1-t)·C(p) + t·C(w) and
 // proj(p) + t·(proj(w) - proj(p)). A zero-length edge counts as clipped and samples w.
+// When `sources` is non-null, sources[i] gets each sample's SampleSource, in the same order.
 void gather_neighbourhoods(const NeighbourhoodInputs& in, std::uint32_t v, const double* h,
-                           WalkScratch& scratch, std::vector<NeighbourhoodSample>* samples);
+                           WalkScratch& scratch, std::vector<NeighbourhoodSample>* samples,
+                           std::vector<SampleSource>* sources = nullptr);
 
 // The local distortion LD = (Lum + Con + 0.5·Str)/2.5 of weighted samples, including the reference
 // implementation's covariance normalised by Σw₁ (not Σw₂).
 double local_distortion(const std::vector<NeighbourhoodSample>& samples);
+// Its last step, shared with Msdm2SampleCache: LD from the weighted means, deviations and the
+// covariance (already divided by Σw₁).
+double local_distortion_from_moments(double mu1, double mu2, double sigma1, double sigma2, double cov);
 
 }  // namespace jt::metric

@@ -10,6 +10,7 @@
 #include <string>
 
 #include "tuner/candidate_grid.h"
+#include "tuner/search.h"
 #include "tuner/tune.h"
 
 namespace jt::tuner {
@@ -95,6 +96,25 @@ struct GridCli {
     g.encode.qt = qt;
     g.encode.speed = speed;
     return g;
+  }
+};
+
+// --threshold and --search, shared by tune and tune-all.
+struct SearchCli {
+  double threshold = 1.0;
+  std::string search = "smart";
+
+  void add(CLI::App& app) {
+    app.add_option("--threshold", threshold, "JOD budget: accept JOD >= -threshold")->capture_default_str();
+    app.add_option("--search", search, "smart or exhaustive")
+        ->check(CLI::IsMember({"smart", "exhaustive"}))
+        ->capture_default_str();
+  }
+  SearchOptions options() const {
+    SearchOptions o;
+    o.mode = parse_search_mode(search);
+    o.threshold = threshold;
+    return o;
   }
 };
 

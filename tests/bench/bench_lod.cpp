@@ -7,14 +7,7 @@
 
 namespace {
 
-const jt::Mesh* nefertiti() {
-  static const jt::Mesh mesh = [] {
-    const auto dir = jt::test::shared_dir();
-    if (dir.empty() || !std::filesystem::exists(dir / "meshes/nefertiti.obj")) return jt::Mesh();
-    return jt::load_mesh((dir / "meshes/nefertiti.obj").string()).mesh;
-  }();
-  return mesh.faces.empty() ? nullptr : &mesh;
-}
+const jt::Mesh* nefertiti() { return jt::test::shared_mesh("nefertiti.obj"); }
 
 void BM_ChainSixLevels(benchmark::State& state) {
   const jt::Mesh* mesh = nefertiti();

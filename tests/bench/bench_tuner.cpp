@@ -10,15 +10,7 @@
 
 namespace {
 
-const jt::Mesh* nefertiti() {
-  static std::unique_ptr<jt::Mesh> mesh;
-  if (!mesh) {
-    const auto dir = jt::test::shared_dir();
-    if (dir.empty()) return nullptr;
-    mesh = std::make_unique<jt::Mesh>(jt::load_mesh((dir / "meshes" / "nefertiti.obj").string()).mesh);
-  }
-  return mesh.get();
-}
+const jt::Mesh* nefertiti() { return jt::test::shared_mesh("nefertiti.obj"); }
 
 void run(benchmark::State& state, jt::tuner::SearchMode mode) {
   const jt::Mesh* mesh = nefertiti();

@@ -45,7 +45,9 @@ TEST(Msdm2Reference, EveryCsvPairWithinOnePercent) {
     SCOPED_TRACE(row.distorted);
     const jt::Mesh ref = jt::load_mesh((shared / "meshes" / row.reference).string()).mesh;
     const jt::Mesh dist = jt::load_mesh((shared / "reference" / row.distorted).string()).mesh;
-    const auto r = jt::metric::msdm2(ref, dist);
+    // Through a prepared reference, as the tuner scores candidates: its ref -> test direction uses the
+    // cached reference-side neighbourhoods (Msdm2SampleCache); the one-shot path walks them.
+    const auto r = jt::metric::msdm2(jt::metric::Msdm2Reference(ref), dist);
     const std::pair<const std::string*, double> checks[] = {
         {&row.dist_to_ref, r.test_to_ref}, {&row.ref_to_dist, r.ref_to_test}, {&row.symmetric, r.symmetric}};
     const char* names[] = {"dist_to_ref", "ref_to_dist", "symmetric"};

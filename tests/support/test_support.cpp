@@ -5,8 +5,13 @@
 
 #include <atomic>
 #include <fstream>
+#include <map>
+#include <memory>
+#include <mutex>
 #include <random>
 #include <sstream>
+
+#include "core/mesh_io.h"
 
 namespace jt::test {
 
@@ -18,12 +23,27 @@ fs::path shared_dir() {
   return fs::is_directory(dir, ec) ? dir : fs::path();
 }
 
+const jt::Mesh* shared_mesh(const std::string& file_name) {
+  static std::mutex mutex;
+  static std::map<std::string, std::unique_ptr<jt::Mesh>> loaded;
+  std::lock_guard<std::mutex> lock(mutex);
+  auto it = loaded.find(file_name);
+  if (it == loaded.end()) {
+    const fs::path dir = shared_dir();
+    std::unique_ptr<jt::Mesh> mesh;
+    std::error_code ec;
+    if (!dir.empty() && fs::is_regular_file(dir / "meshes" / file_name, ec))
+      mesh = std::make_unique<jt::Mesh>(jt::load_mesh((dir / "meshes" / file_name).string()).mesh);
+    it = loaded.emplace(file_name, std::move(mesh)).first;
+  }
+  return it->second.get();
+}
+
 TempDir::TempDir() {
   static std::atomic<int> counter{0};
   std::random_device rd;
-  path_ = fs::temp_directory_path() /
-          ("jodtune-test-" + std::to_string(::getpid()) + "-" + std::to_string(counter++) + "-" +
-           std::to_string(rd()));
+  path_ = fs::temp_directory_path() / ("jodtune-test-" + std::to_string(::getpid()) + "-" +
+                                       std::to_string(counter++) + "-" + std::to_string(rd()));
   fs::create_directories(path_);
 }
 

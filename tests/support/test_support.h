@@ -7,10 +7,15 @@
 #include <string>
 #include <vector>
 
+#include "core/mesh.h"
+
 namespace jt::test {
 
 // ../shared next to the source tree, or an empty path when it is absent.
 std::filesystem::path shared_dir();
+
+// A mesh of ../shared/meshes, loaded once per process; nullptr when ../shared or the file is absent.
+const jt::Mesh* shared_mesh(const std::string& file_name);
 
 // Skips the current test, saying why, when ../shared is not there.
 #define JT_REQUIRE_SHARED()                                                                    \
