@@ -10,16 +10,14 @@
 
 #include "core/primitives.h"
 #include "metric/fmpd_masking.h"
+#include "support/test_support.h"
 
 namespace jt::metric {
 namespace {
 
 // Every coordinate moved by up to ±amplitude, reproducibly.
-Mesh noisy(Mesh m, double amplitude, unsigned seed = 7) {
-  std::mt19937 rng(seed);
-  std::uniform_real_distribution<double> u(-amplitude, amplitude);
-  for (Vec3& p : m.positions) p += Vec3(u(rng), u(rng), u(rng));
-  return m;
+Mesh noisy(const Mesh& m, double amplitude, unsigned seed = 7) {
+  return jt::test::with_uniform_noise(m, amplitude, seed);
 }
 
 Mesh scaled(Mesh m, double s) {

@@ -8,19 +8,14 @@
 
 #include "core/primitives.h"
 #include "metric/msdm2.h"
+#include "support/test_support.h"
 
 namespace {
 
-jt::Mesh with_noise(const jt::Mesh& mesh, double amplitude, unsigned seed) {
-  jt::Mesh out = mesh;
-  std::mt19937 rng(seed);
-  std::uniform_real_distribution<double> u(-amplitude, amplitude);
-  for (auto& p : out.positions) p += jt::Vec3(u(rng), u(rng), u(rng));
-  return out;
-}
+using jt::test::with_uniform_noise;
 
 TEST(Msdm2SampleCache, CachedDirectionIsBitIdentical) {
-  const jt::Mesh ref = with_noise(jt::make_torus(1.0, 0.35, 96, 48), 0.002, 3);
+  const jt::Mesh ref = with_uniform_noise(jt::make_torus(1.0, 0.35, 96, 48), 0.002, 3);
   const jt::metric::Msdm2Reference cached(ref);
   jt::metric::Msdm2Options no_cache;
   no_cache.sample_cache_bytes = 0;
@@ -29,7 +24,7 @@ TEST(Msdm2SampleCache, CachedDirectionIsBitIdentical) {
   EXPECT_GT(cached.samples()->num_samples(), ref.num_vertices());
   EXPECT_EQ(walked.samples(), nullptr);
   for (unsigned seed : {1u, 2u}) {
-    const jt::Mesh test = with_noise(ref, 0.004, seed);
+    const jt::Mesh test = with_uniform_noise(ref, 0.004, seed);
     const auto a = jt::metric::msdm2(cached, test, true);
     const auto b = jt::metric::msdm2(walked, test, true);
     EXPECT_GT(a.ref_to_test, 0.0);

@@ -9,18 +9,13 @@
 
 #include "core/manifold_split.h"
 #include "core/primitives.h"
+#include "support/test_support.h"
 
 namespace {
 
 using jt::metric::msdm2;
 
-jt::Mesh with_noise(const jt::Mesh& mesh, double amplitude, unsigned seed) {
-  jt::Mesh out = mesh;
-  std::mt19937 rng(seed);
-  std::uniform_real_distribution<double> u(-amplitude, amplitude);
-  for (auto& p : out.positions) p += jt::Vec3(u(rng), u(rng), u(rng));
-  return out;
-}
+using jt::test::with_uniform_noise;
 
 jt::Mesh torus() { return jt::make_torus(1.0, 0.35, 96, 48); }
 
@@ -35,7 +30,7 @@ TEST(Msdm2, IdenticalMeshesScoreZero) {
 
 TEST(Msdm2, SymmetricScoreIsSymmetricAndDirectionsSwap) {
   const jt::Mesh a = torus();
-  const jt::Mesh b = with_noise(a, 0.004, 1);
+  const jt::Mesh b = with_uniform_noise(a, 0.004, 1);
   const auto ab = msdm2(a, b), ba = msdm2(b, a);
   EXPECT_GT(ab.symmetric, 0.01);
   EXPECT_NEAR(ab.symmetric, ba.symmetric, 1e-12);
@@ -49,7 +44,7 @@ TEST(Msdm2, GrowsWithNoiseAmplitude) {
   const jt::metric::Msdm2Reference ref(a);
   double previous = 0.0;
   for (double amplitude : {0.0005, 0.002, 0.008, 0.03}) {
-    const double value = msdm2(ref, with_noise(a, amplitude, 7)).symmetric;
+    const double value = msdm2(ref, with_uniform_noise(a, amplitude, 7)).symmetric;
     EXPECT_GT(value, previous) << "amplitude " << amplitude;
     previous = value;
   }
@@ -58,7 +53,7 @@ TEST(Msdm2, GrowsWithNoiseAmplitude) {
 
 TEST(Msdm2, InvariantToUniformScaling) {
   const jt::Mesh a = torus();
-  const jt::Mesh b = with_noise(a, 0.004, 3);
+  const jt::Mesh b = with_uniform_noise(a, 0.004, 3);
   jt::Mesh a2 = a, b2 = b;
   for (auto& p : a2.positions) p *= 3.7;
   for (auto& p : b2.positions) p *= 3.7;
@@ -70,7 +65,7 @@ TEST(Msdm2, InvariantToUniformScaling) {
 
 TEST(Msdm2, InvariantToVertexRenumbering) {
   const jt::Mesh a = torus();
-  const jt::Mesh b = with_noise(a, 0.004, 5);
+  const jt::Mesh b = with_uniform_noise(a, 0.004, 5);
   // Permute the test's vertices, keeping its faces in the same order.
   std::vector<std::uint32_t> perm(b.num_vertices());
   std::iota(perm.begin(), perm.end(), 0u);
@@ -87,7 +82,7 @@ TEST(Msdm2, InvariantToVertexRenumbering) {
 
 TEST(Msdm2, MapsAverageToTheDirectionScores) {
   const jt::Mesh a = torus();
-  const jt::Mesh b = with_noise(a, 0.003, 9);
+  const jt::Mesh b = with_uniform_noise(a, 0.003, 9);
   const auto r = msdm2(a, b, true);
   ASSERT_EQ(r.test_map.size(), b.num_vertices());
   ASSERT_EQ(r.ref_map.size(), a.num_vertices());
@@ -114,7 +109,7 @@ TEST(Msdm2, OpenMeshesAndSeveralComponents) {
   const auto base = static_cast<std::uint32_t>(two.num_vertices());
   for (const auto& p : sphere.positions) two.positions.push_back(p + jt::Vec3(0.5, 0.5, 0.6));
   for (const auto& t : sphere.faces) two.faces.push_back({t[0] + base, t[1] + base, t[2] + base});
-  const auto r = msdm2(two, with_noise(two, 0.002, 2));
+  const auto r = msdm2(two, with_uniform_noise(two, 0.002, 2));
   EXPECT_TRUE(std::isfinite(r.symmetric));
   EXPECT_GT(r.symmetric, 0.0);
   EXPECT_LT(r.symmetric, 1.0);
@@ -124,7 +119,7 @@ TEST(Msdm2, PreparedReferenceIsThreadSafeAndMatchesOneShot) {
   const jt::Mesh a = torus();
   const jt::metric::Msdm2Reference ref(a);
   std::vector<jt::Mesh> tests;
-  for (unsigned i = 0; i < 4; ++i) tests.push_back(with_noise(a, 0.001 * (i + 1), 20 + i));
+  for (unsigned i = 0; i < 4; ++i) tests.push_back(with_uniform_noise(a, 0.001 * (i + 1), 20 + i));
   std::vector<double> concurrent(tests.size());
   std::vector<std::thread> threads;
   for (std::size_t i = 0; i < tests.size(); ++i)
@@ -136,7 +131,7 @@ TEST(Msdm2, PreparedReferenceIsThreadSafeAndMatchesOneShot) {
 
 TEST(Msdm2, ScalesOptionIsHonouredAndChecked) {
   const jt::Mesh a = torus();
-  const jt::Mesh b = with_noise(a, 0.004, 12);
+  const jt::Mesh b = with_uniform_noise(a, 0.004, 12);
   jt::metric::Msdm2Options one;
   one.scales = 1;
   const double single = msdm2(a, b, false, one).symmetric;
@@ -179,7 +174,7 @@ TEST(ManifoldSplit, ThirdFaceOnAnEdgeGetsFreshCorners) {
   EXPECT_EQ(out.faces[1], m.faces[1]);
   for (int i = 0; i < 3; ++i) EXPECT_EQ(out.positions[out.faces[2][i]], m.positions[m.faces[2][i]]);
   // MSDM2 on such a mesh is finite.
-  const auto r = msdm2(out, with_noise(m, 0.01, 4));
+  const auto r = msdm2(out, with_uniform_noise(m, 0.01, 4));
   EXPECT_TRUE(std::isfinite(r.symmetric));
 }
 

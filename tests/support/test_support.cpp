@@ -39,6 +39,14 @@ const jt::Mesh* shared_mesh(const std::string& file_name) {
   return it->second.get();
 }
 
+jt::Mesh with_uniform_noise(const jt::Mesh& mesh, double amplitude, unsigned seed) {
+  jt::Mesh out = mesh;
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> u(-amplitude, amplitude);
+  for (auto& p : out.positions) p += jt::Vec3(u(rng), u(rng), u(rng));
+  return out;
+}
+
 TempDir::TempDir() {
   static std::atomic<int> counter{0};
   std::random_device rd;

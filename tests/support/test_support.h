@@ -17,6 +17,10 @@ std::filesystem::path shared_dir();
 // A mesh of ../shared/meshes, loaded once per process; nullptr when ../shared or the file is absent.
 const jt::Mesh* shared_mesh(const std::string& file_name);
 
+// A copy of `mesh` with every coordinate moved by uniform noise in [-amplitude, amplitude]
+// (std::mt19937 seeded with `seed`, so tests are repeatable).
+jt::Mesh with_uniform_noise(const jt::Mesh& mesh, double amplitude, unsigned seed);
+
 // Skips the current test, saying why, when ../shared is not there.
 #define JT_REQUIRE_SHARED()                                                                    \
   do {                                                                                         \
