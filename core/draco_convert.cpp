@@ -56,24 +56,20 @@ std::unique_ptr<draco::Mesh> to_draco_mesh(const Mesh& mesh) {
     }
     map_corners(pa, mesh.faces);
   }
-  if (mesh.has_normals()) {
-    const int id = add_attribute(*dm, draco::GeometryAttribute::NORMAL, 3, draco::DT_FLOAT32, false,
-                                 mesh.normals.size());
-    draco::PointAttribute* pa = dm->attribute(id);
-    for (std::size_t i = 0; i < mesh.normals.size(); ++i)
-      pa->SetAttributeValue(draco::AttributeValueIndex(static_cast<std::uint32_t>(i)),
-                            mesh.normals[i].data());
-    map_corners(pa, mesh.normal_faces);
-  }
-  if (mesh.has_texcoords()) {
-    const int id = add_attribute(*dm, draco::GeometryAttribute::TEX_COORD, 2, draco::DT_FLOAT32, false,
-                                 mesh.texcoords.size());
-    draco::PointAttribute* pa = dm->attribute(id);
-    for (std::size_t i = 0; i < mesh.texcoords.size(); ++i)
-      pa->SetAttributeValue(draco::AttributeValueIndex(static_cast<std::uint32_t>(i)),
-                            mesh.texcoords[i].data());
-    map_corners(pa, mesh.texcoord_faces);
-  }
+  // Normals and texture coordinates: float vectors with their own per-corner index triples.
+  auto add_float_corners = [&](draco::GeometryAttribute::Type type, const auto& values,
+                               const std::vector<Tri>& index) {
+    const int components = static_cast<int>(values.front().size());
+    draco::PointAttribute* pa =
+        dm->attribute(add_attribute(*dm, type, components, draco::DT_FLOAT32, false, values.size()));
+    for (std::size_t i = 0; i < values.size(); ++i)
+      pa->SetAttributeValue(draco::AttributeValueIndex(static_cast<std::uint32_t>(i)), values[i].data());
+    map_corners(pa, index);
+  };
+  if (mesh.has_normals())
+    add_float_corners(draco::GeometryAttribute::NORMAL, mesh.normals, mesh.normal_faces);
+  if (mesh.has_texcoords())
+    add_float_corners(draco::GeometryAttribute::TEX_COORD, mesh.texcoords, mesh.texcoord_faces);
   if (mesh.has_colors()) {
     const int id =
         add_attribute(*dm, draco::GeometryAttribute::COLOR, 3, draco::DT_UINT8, true, mesh.colors.size());

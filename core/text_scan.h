@@ -73,24 +73,8 @@ class TextCursor {
   const char* end() const { return end_; }
 
   // Parses a number at the cursor (after blanks). False, cursor unchanged, when there is none.
-  bool read_double(double& out) {
-    skip_blanks();
-    const char* s = p_;
-    if (s < end_ && *s == '+') ++s;
-    auto [ptr, ec] = std::from_chars(s, end_, out);
-    if (ec != std::errc() || !ends_token(ptr)) return false;
-    p_ = ptr;
-    return true;
-  }
-  bool read_int(std::int64_t& out) {
-    skip_blanks();
-    const char* s = p_;
-    if (s < end_ && *s == '+') ++s;
-    auto [ptr, ec] = std::from_chars(s, end_, out);
-    if (ec != std::errc() || !ends_token(ptr)) return false;
-    p_ = ptr;
-    return true;
-  }
+  bool read_double(double& out) { return read_number(out); }
+  bool read_int(std::int64_t& out) { return read_number(out); }
 
   // Throws MeshIoError "name: line N: message".
   [[noreturn]] void fail(const std::string& message) const;
@@ -98,6 +82,18 @@ class TextCursor {
   [[noreturn]] void expected(const std::string& what);
 
  private:
+  // from_chars does not accept a leading '+', which real files use; the token must end after it.
+  template <typename T>
+  bool read_number(T& out) {
+    skip_blanks();
+    const char* s = p_;
+    if (s < end_ && *s == '+') ++s;
+    auto [ptr, ec] = std::from_chars(s, end_, out);
+    if (ec != std::errc() || !ends_token(ptr)) return false;
+    p_ = ptr;
+    return true;
+  }
+
   bool ends_token(const char* ptr) const {
     return ptr >= end_ || is_blank(*ptr) || *ptr == '\n' || *ptr == '#';
   }
