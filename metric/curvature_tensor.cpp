@@ -3,11 +3,12 @@
 #include <tbb/enumerable_thread_specific.h>
 #include <tbb/parallel_for.h>
 
-#include <Eigen/Eigenvalues>
 #include <Eigen/Geometry>
 #include <array>
 #include <cmath>
 #include <stdexcept>
+
+#include "metric/symmetric_eigenvalues.h"
 
 namespace jt::metric {
 
@@ -59,9 +60,7 @@ PrincipalCurvatures principal_curvatures(const Eigen::Matrix3d& tensor) {
       tensor(2, 1) == 0) {
     values = tensor.diagonal();
   } else {
-    Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> solver(tensor, Eigen::EigenvaluesOnly);
-    if (solver.info() != Eigen::Success) return out;
-    values = solver.eigenvalues();
+    values = symmetric_eigenvalues_3x3(tensor);
   }
   // Insertion by decreasing |value|; equal magnitudes keep their order, as in the reference.
   std::array<int, 3> order{0, 1, 2};

@@ -184,37 +184,41 @@ double msdm2_direction(const Msdm2Mesh& a, const Msdm2Mesh& b, const Msdm2Radii&
 
   std::vector<double> ld_sum(n, 0.0);
   if (a_side && a_side->num_scales() == scales) {
-    tbb::enumerable_thread_specific<std::vector<std::array<double, 3>>> buffers;
+    tbb::enumerable_thread_specific<SampleScratch> scratches;
     tbb::parallel_for(tbb::blocked_range<std::uint32_t>(0, static_cast<std::uint32_t>(n), 256),
                       [&](const tbb::blocked_range<std::uint32_t>& r) {
-                        auto& buffer = buffers.local();
+                        auto& scratch = scratches.local();
                         for (std::uint32_t v = r.begin(); v != r.end(); ++v)
                           for (int s = 0; s < scales; ++s)
                             ld_sum[v] +=
-                                a_side->local_distortion(v, s, points.data(), curvature.data(), buffer);
+                                a_side->local_distortion(v, s, points.data(), curvature.data(), scratch);
                       });
     return finish_direction(ld_sum, scales, mld);
   }
+  std::vector<NeighbourhoodScale> scale_constants(radii.neighbourhood.begin(), radii.neighbourhood.end());
   struct Scratch {
     WalkScratch walk;
-    std::vector<NeighbourhoodSample> samples[WalkScratch::kMaxRadii];
+    NeighbourhoodSources sources;
+    SampleScratch samples;
   };
   tbb::enumerable_thread_specific<Scratch> scratches;
-  NeighbourhoodInputs in;
-  in.graph = &a.graph;
-  in.points = points.data();
-  in.curvature = curvature.data();
-  in.num_scales = scales;
-  in.num_vertices = n;
-  in.positions = a.mesh.positions.data();
   tbb::parallel_for(tbb::blocked_range<std::uint32_t>(0, static_cast<std::uint32_t>(n), 256),
                     [&](const tbb::blocked_range<std::uint32_t>& r) {
                       Scratch& scratch = scratches.local();
                       for (std::uint32_t v = r.begin(); v != r.end(); ++v) {
-                        gather_neighbourhoods(in, v, radii.neighbourhood.data(), scratch.walk,
-                                              scratch.samples);
+                        collect_neighbourhood_sources(a.graph, a.mesh.positions.data(), n, v,
+                                                      radii.neighbourhood.data(), scales, scratch.walk,
+                                                      scratch.sources);
                         // Summed in scale order, as the reference accumulates its map.
-                        for (int s = 0; s < scales; ++s) ld_sum[v] += local_distortion(scratch.samples[s]);
+                        for (int s = 0; s < scales; ++s) {
+                          const auto& src = scratch.sources.samples[s];
+                          const SampleField field{points.data(), curvature.data(), scales, s};
+                          const ASideMoments moments =
+                              a_side_moments(src.data(), src.size(), scratch.sources.first_on_sphere[s], v,
+                                             scale_constants[s], field, scratch.samples);
+                          ld_sum[v] += local_distortion(src.data(), src.size(), v, moments,
+                                                        scale_constants[s], field, scratch.samples);
+                        }
                       }
                     });
   return finish_direction(ld_sum, scales, mld);

@@ -2,123 +2,206 @@
 
 #include <algorithm>
 #include <cmath>
-#include <stdexcept>
 
 #include "metric/msdm2_exp.h"
 
 namespace jt::metric {
 
 namespace {
-// Turns the exponents held in w1 (and w2 when `both`) into weights. On CPUs with AVX2 the clone
-// does four at a time. AVX2 alone has no FMA, so both clones perform the same IEEE operations and
-// give the same bits whichever runs; an "avx512f" or "fma" clone would contract the polynomial
-// into FMAs and change the last bits from machine to machine.
+// Turns exponents into weights in place. On CPUs with AVX2 the clone does four at a time. AVX2 alone
+// has no FMA, so both clones perform the same IEEE operations and give the same bits whichever runs;
+// an "avx512f" or "fma" clone would contract the polynomial into FMAs and change the last bits from
+// machine to machine.
 #if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__)
 __attribute__((target_clones("avx2", "default")))
 #endif
-void exponentiate_weights(NeighbourhoodSample* samples, std::size_t n, bool both) {
-  if (both) {
-    for (std::size_t j = 0; j < n; ++j) {
-      samples[j].w1 = gaussian_exp(samples[j].w1);
-      samples[j].w2 = gaussian_exp(samples[j].w2);
-    }
-  } else {
-    for (std::size_t j = 0; j < n; ++j) samples[j].w1 = gaussian_exp(samples[j].w1);
-  }
+void exponentiate(double* x, std::size_t n) {
+  for (std::size_t j = 0; j < n; ++j) x[j] = gaussian_exp(x[j]);
+}
+
+// Field by field into the vector's own memory: building the struct on the stack and copying it
+// made every push wait on a failed store-to-load forwarding (two 8-byte stores read as one 16-byte
+// load), which cost more than the rest of the walk.
+inline void push(std::vector<SampleSource>& sources, std::uint32_t p, std::uint32_t w, double t) {
+  SampleSource& s = sources.emplace_back();
+  s.p = p;
+  s.w = w;
+  s.t = t;
+}
+
+void reserve(SampleScratch& scratch, std::size_t count) {
+  if (scratch.c1.size() >= count) return;
+  scratch.c1.resize(count);
+  scratch.c2.resize(count);
+  scratch.exponent.resize(count);
 }
 }  // namespace
 
-void gather_neighbourhoods(const NeighbourhoodInputs& in, std::uint32_t v, const double* h,
-                           WalkScratch& scratch, std::vector<NeighbourhoodSample>* samples,
-                           std::vector<SampleSource>* sources) {
-  if (!in.graph || !in.points || !in.curvature || !in.positions)
-    throw std::invalid_argument("gather_neighbourhoods: an input array is missing");
-  const PointPair* pts = in.points;
-  const int k = in.num_scales;
-  auto curv = [&](std::uint32_t u, int i) -> const CurvaturePair& {
-    return in.curvature[std::size_t(u) * k + i];
-  };
-  const Vec3& origin = pts[v].a;
-  const Vec3& origin_b = pts[v].b;
-  double inv_two_var[WalkScratch::kMaxRadii], h_sq[WalkScratch::kMaxRadii], on_sphere[WalkScratch::kMaxRadii];
+void collect_neighbourhood_sources(const MeshGraph& graph, const Vec3* positions, std::size_t num_vertices,
+                                   std::uint32_t v, const double* h, int num_radii, WalkScratch& scratch,
+                                   NeighbourhoodSources& out) {
+  // The walk of nested_sphere_walk with clip_to_sphere_neighbourhood, written out for this one use:
+  // it only needs each crossing's parameter t, which the clip computes anyway, so the clipped edge
+  // vector and its length (two more square roots and a division per crossing) are never formed.
+  using Mask = WalkScratch::Mask;
+  const int k = num_radii;
+  const Mask all = static_cast<Mask>((1u << k) - 1);
+  double r_sq[WalkScratch::kMaxRadii], surely_inside[WalkScratch::kMaxRadii];
   for (int i = 0; i < k; ++i) {
-    const double sigma = h[i] / 2;
-    inv_two_var[i] = 1.0 / (2.0 * sigma * sigma);
-    h_sq[i] = h[i] * h[i];
-    on_sphere[i] = -h_sq[i] * inv_two_var[i];
-    samples[i].clear();
-    // exp(0) = 1 exactly: the centre's weights.
-    samples[i].push_back({curv(v, i).a, curv(v, i).b, 0.0, 0.0});
-    if (sources) sources[i].assign(1, {v, v, 0.0});
+    r_sq[i] = h[i] * h[i];
+    surely_inside[i] = r_sq[i] * (1.0 - 1e-6);  // see nested_sphere_walk
+    out.samples[i].assign(1, {v, v, 0.0});
+    out.on_sphere[i].clear();
   }
-  // During the walk w1 and w2 hold the Gaussians' exponents; the exponentials are taken after it,
-  // in one vectorised loop per scale (gaussian_exp), instead of a libm call per sample in the walk.
-  // Crossings lie on the sphere, where the A-side exponent is the same for all (it differs from the
-  // per-sample one by rounding only).
-  auto exponent_a = [&](int i, double d_sq) {
-    return std::abs(d_sq - h_sq[i]) <= 1e-12 * h_sq[i] ? on_sphere[i] : -d_sq * inv_two_var[i];
-  };
-  auto add = [&](int i, double c1, double c2, const Vec3& at_a, const Vec3& at_b, SampleSource source) {
-    // Field by field: building the aggregate on the stack and copying it as 16-byte halves made
-    // every sample wait on a failed store-to-load forwarding.
-    NeighbourhoodSample& x = samples[i].emplace_back();
-    x.c1 = c1;
-    x.w1 = exponent_a(i, (at_a - origin).squaredNorm());
-    if (!in.a_side_only) {
-      x.c2 = c2;
-      x.w2 = -(at_b - origin_b).squaredNorm() * inv_two_var[i];
+  std::vector<SampleSource>* sources = out.samples;
+  const Vec3 origin = positions[v];
+  scratch.begin(num_vertices);
+  scratch.join(v, all);
+  scratch.push(v, all);
+  while (!scratch.stack.empty()) {
+    const auto [p, scales] = scratch.stack.back();
+    scratch.stack.pop_back();
+    const Vec3 pp = positions[p];
+    const Vec3 from_origin = pp - origin;
+    const double c_base = from_origin.dot(from_origin);
+    const Spoke* begin = graph.begin(p);
+    const int degree = static_cast<int>(graph.end(p) - begin);
+    // The outward test for every spoke first, without branches, then a loop over the taken ones: a
+    // data-dependent branch per spoke mispredicted about half the time.
+    std::uint64_t taken = 0;
+    if (p == v) {
+      taken = degree >= 64 ? ~std::uint64_t(0) : (std::uint64_t(1) << degree) - 1;
+    } else {
+      for (int j = 0; j < degree && j < 64; ++j)
+        taken |= std::uint64_t((positions[begin[j].to] - pp).dot(from_origin) > 0.0) << j;
     }
-    if (sources) sources[i].push_back(source);
-  };
-  const Vec3* walk_positions = in.positions;
-  auto position = [walk_positions](std::uint32_t u) -> const Vec3& { return walk_positions[u]; };
-  auto on_edge = [&](std::uint32_t p, const Spoke& s, const Vec3& edge, WalkScratch::Mask scales,
-                     const Vec3* clipped, const bool* was_clipped) {
-    const std::uint32_t w = s.to;
-    // Most taken edges are unclipped at every radius: take the edge's length only when needed.
-    double full = -1.0;
-    for (int i = 0; i < k; ++i) {
-      if (!(scales >> i & 1) || !was_clipped[i]) continue;  // unclipped: sampled when w joins
-      if (full < 0.0) full = std::sqrt(edge.dot(edge));
-      if (full == 0.0) {
-        add(i, curv(w, i).a, curv(w, i).b, pts[w].a, pts[w].b, {w, w, 0.0});
+    for (int j = 0; j < degree; ++j) {
+      if (j < 64 ? !(taken >> j & 1) : (p != v && !((positions[begin[j].to] - pp).dot(from_origin) > 0.0)))
         continue;
+      const std::uint32_t w = begin[j].to;
+      const Vec3 edge = positions[w] - pp;
+      const double a = edge.dot(edge);
+      const double far_sq = a > 0.0 ? (positions[w] - origin).squaredNorm() : HUGE_VAL;
+      const double b = 2.0 * edge.dot(from_origin);
+      Mask entered = 0;
+      for (int i = 0; i < k; ++i) {
+        if (!(scales >> i & 1)) continue;
+        if (far_sq < surely_inside[i]) {
+          entered |= static_cast<Mask>(1u << i);
+          continue;
+        }
+        // clip_to_sphere_neighbourhood's cases, in its order.
+        if (a == 0.0) {  // a zero-length edge samples its far end each time it is met
+          push(sources[i], w, w, 0.0);
+          continue;
+        }
+        const double c = c_base - r_sq[i];
+        const double delta = b * b - 4.0 * a * c;
+        double t = delta < 0.0 ? 1.0 : (-b + std::sqrt(delta)) / (2.0 * a);
+        if (t < 0.0 || delta < 0.0) {  // the whole edge, kept as "clipped"
+          push(sources[i], p, w, 1.0);
+        } else if (t >= 1.0) {
+          entered |= static_cast<Mask>(1u << i);
+        } else if (t < 1e-16) {
+          push(sources[i], p, w, 0.01);
+        } else {
+          push(out.on_sphere[i], p, w, t);
+        }
       }
-      const double t = std::sqrt(clipped[i].dot(clipped[i])) / full;
-      add(i, (1 - t) * curv(p, i).a + t * curv(w, i).a, (1 - t) * curv(p, i).b + t * curv(w, i).b,
-          pts[p].a + clipped[i], pts[p].b + t * (pts[w].b - pts[p].b), {p, w, t});
+      const Mask fresh = static_cast<Mask>(entered & ~scratch.regions(w));
+      if (fresh) {
+        scratch.join(w, fresh);
+        for (int i = 0; i < k; ++i)
+          if (fresh >> i & 1) push(sources[i], w, w, 0.0);
+        scratch.push(w, fresh);
+      }
     }
-  };
-  auto on_join = [&](std::uint32_t w, WalkScratch::Mask scales) {
-    for (int i = 0; i < k; ++i)
-      if (scales >> i & 1) add(i, curv(w, i).a, curv(w, i).b, pts[w].a, pts[w].b, {w, w, 0.0});
-  };
-  nested_sphere_walk(*in.graph, in.num_vertices, position, v, h, k, scratch, clip_to_sphere_neighbourhood,
-                     on_edge, on_join);
-  for (int i = 0; i < k; ++i) exponentiate_weights(samples[i].data(), samples[i].size(), !in.a_side_only);
+  }
+  for (int i = 0; i < k; ++i) {
+    out.first_on_sphere[i] = static_cast<std::uint32_t>(sources[i].size());
+    sources[i].insert(sources[i].end(), out.on_sphere[i].begin(), out.on_sphere[i].end());
+  }
 }
 
-double local_distortion(const std::vector<NeighbourhoodSample>& samples) {
-  double sw1 = 0, sw2 = 0, sc1 = 0, sc2 = 0;
-  for (const auto& s : samples) {
-    sw1 += s.w1;
-    sw2 += s.w2;
-    sc1 += s.w1 * s.c1;
-    sc2 += s.w2 * s.c2;
-  }
-  const double mu1 = sc1 / sw1, mu2 = sc2 / sw2;
-  double var1 = 0, var2 = 0, cov = 0;
-  for (const auto& s : samples) {
-    var1 += s.w1 * (s.c1 - mu1) * (s.c1 - mu1);
-    var2 += s.w2 * (s.c2 - mu2) * (s.c2 - mu2);
-    cov += s.w2 * (s.c1 - mu1) * (s.c2 - mu2);
-  }
-  const double sigma1 = std::sqrt(var1 / sw1), sigma2 = std::sqrt(var2 / sw2);
-  cov /= sw1;  // the reference's normalisation, kept for agreement
-  return local_distortion_from_moments(mu1, mu2, sigma1, sigma2, cov);
+NeighbourhoodScale::NeighbourhoodScale(double h) {
+  const double sigma = h / 2;
+  inv_two_var = 1.0 / (2.0 * sigma * sigma);
+  h_sq = h * h;
+  on_sphere = -h_sq * inv_two_var;
+  on_sphere_weight = gaussian_exp(on_sphere);
 }
 
-double local_distortion_from_moments(double mu1, double mu2, double sigma1, double sigma2, double cov) {
+ASideMoments a_side_moments(const SampleSource* sources, std::size_t count, std::size_t first_on_sphere,
+                            std::uint32_t v, const NeighbourhoodScale& scale, const SampleField& field,
+                            SampleScratch& scratch) {
+  reserve(scratch, count);
+  double* c1 = scratch.c1.data();
+  double* e = scratch.exponent.data();
+  const PointPair* pts = field.points;
+  const CurvaturePair* curv = field.curvature + field.scale;
+  const std::size_t k = static_cast<std::size_t>(field.num_scales);
+  const Vec3& origin = pts[v].a;
+  for (std::size_t j = 0; j < first_on_sphere; ++j) {
+    const SampleSource& s = sources[j];
+    const Vec3& pa = pts[s.p].a;
+    c1[j] = (1 - s.t) * curv[s.p * k].a + s.t * curv[s.w * k].a;
+    e[j] = -(pa + s.t * (pts[s.w].a - pa) - origin).squaredNorm() * scale.inv_two_var;
+  }
+  exponentiate(e, first_on_sphere);
+  for (std::size_t j = first_on_sphere; j < count; ++j) {
+    const SampleSource& s = sources[j];
+    c1[j] = (1 - s.t) * curv[s.p * k].a + s.t * curv[s.w * k].a;
+    e[j] = scale.on_sphere_weight;
+  }
+  double sw1 = 0, sc1 = 0;
+  for (std::size_t j = 0; j < count; ++j) {
+    sw1 += e[j];
+    sc1 += e[j] * c1[j];
+  }
+  const double mu1 = sc1 / sw1;
+  double var1 = 0;
+  for (std::size_t j = 0; j < count; ++j) var1 += e[j] * (c1[j] - mu1) * (c1[j] - mu1);
+  return {sw1, mu1, std::sqrt(var1 / sw1)};
+}
+
+double local_distortion(const SampleSource* sources, std::size_t count, std::uint32_t v,
+                        const ASideMoments& a, const NeighbourhoodScale& scale, const SampleField& field,
+                        SampleScratch& scratch) {
+  reserve(scratch, count);
+  double* d1 = scratch.c1.data();  // c₁ - μ₁
+  double* c2 = scratch.c2.data();
+  double* e = scratch.exponent.data();
+  const PointPair* pts = field.points;
+  const CurvaturePair* curv = field.curvature + field.scale;
+  const std::size_t k = static_cast<std::size_t>(field.num_scales);
+  const Vec3& origin_b = pts[v].b;
+  // Exponents first, then the exponentials in a loop of their own (which vectorises), then the sums
+  // in sample order.
+  for (std::size_t j = 0; j < count; ++j) {
+    const SampleSource& s = sources[j];
+    const Vec3& pb = pts[s.p].b;
+    const Vec3 at_b = pb + s.t * (pts[s.w].b - pb);
+    const CurvaturePair& cp = curv[s.p * k];
+    const CurvaturePair& cw = curv[s.w * k];
+    d1[j] = (1 - s.t) * cp.a + s.t * cw.a - a.mu1;
+    c2[j] = (1 - s.t) * cp.b + s.t * cw.b;
+    e[j] = -(at_b - origin_b).squaredNorm() * scale.inv_two_var;
+  }
+  exponentiate(e, count);
+  double sw2 = 0, sc2 = 0;
+  for (std::size_t j = 0; j < count; ++j) {
+    sw2 += e[j];
+    sc2 += e[j] * c2[j];
+  }
+  const double mu2 = sc2 / sw2;
+  double var2 = 0, cov = 0;
+  for (std::size_t j = 0; j < count; ++j) {
+    var2 += e[j] * (c2[j] - mu2) * (c2[j] - mu2);
+    cov += e[j] * d1[j] * (c2[j] - mu2);
+  }
+  const double sigma2 = std::sqrt(var2 / sw2);
+  cov /= a.sw1;  // the reference's normalisation, kept for agreement
+  const double mu1 = a.mu1, sigma1 = a.sigma1;
   const double lum = std::abs(mu1 - mu2) / (std::max(mu1, mu2) + 1);
   const double con = std::abs(sigma1 - sigma2) / (std::max(sigma1, sigma2) + 1);
   const double str = std::abs(sigma1 * sigma2 - cov) / (sigma1 * sigma2 + 1);

@@ -4,12 +4,11 @@
 // radii, over the reference's curvature: the samples, their A-side curvature and weights, and hence
 // μ₁, σ₁ and Σw₁, do not depend on the test mesh. Only each sample's counterpart on the test mesh
 // changes per candidate, and that is fixed by its SampleSource (p, w, t) and the projections of the
-// reference's vertices. Caching the sources lets a candidate skip the walk, the clipping and the w₁
-// exponentials, and evaluates the same sums in the same order, so the values are bit-identical to
-// gather_neighbourhoods + local_distortion.
+// reference's vertices. Caching the sources and the A-side moments lets a candidate skip the walk,
+// the clipping and the w₁ exponentials; the B side runs the same local_distortion as a walked
+// direction, so the values are bit-identical.
 #pragma once
 
-#include <array>
 #include <cstddef>
 #include <cstdint>
 #include <memory>
@@ -38,10 +37,9 @@ class Msdm2SampleCache {
   std::size_t bytes() const;
 
   // LD of vertex v at scale i, given per A vertex its projection (points[u].b), its curvature (the
-  // field the cache was built with, curvature[u * num_scales() + i].a) and its matched curvature
-  // (.b). `scratch` holds (c₁ - μ₁, c₂, w₂) per sample.
+  // field the cache was built with, curvature[u * num_scales() + i].a) and its matched curvature (.b).
   double local_distortion(std::uint32_t v, int i, const PointPair* points, const CurvaturePair* curvature,
-                          std::vector<std::array<double, 3>>& scratch) const;
+                          SampleScratch& scratch) const;
 
  private:
   // Only the source: c₁ is recomputed from it per candidate (from curvature[].a, which sits next to
@@ -49,13 +47,13 @@ class Msdm2SampleCache {
   using Sample = SampleSource;
   // Per (vertex, scale): the A-side moments and where its samples are in the vertex's chunk.
   struct Slot {
-    double sw1, mu1, sigma1;
+    ASideMoments a;
     std::uint32_t begin, count;
   };
   Msdm2SampleCache() = default;
 
   int scales_ = 0;
-  double inv_two_var_[WalkScratch::kMaxRadii] = {};
+  std::vector<NeighbourhoodScale> radii_;
   // Samples in chunks of kChunk consecutive vertices, each filled by one task: no second copy of
   // the whole array (and its page faults) to concatenate them.
   static constexpr std::size_t kChunk = 256;

@@ -36,6 +36,12 @@ class WalkScratch {
   }
   Mask regions(std::uint32_t v) const { return marks_[v].stamp == current_ ? marks_[v].mask : Mask(0); }
   void join(std::uint32_t v, Mask scales) { marks_[v] = {current_, static_cast<Mask>(regions(v) | scales)}; }
+  // Field by field, for the reason given in msdm2_neighbourhood.cpp's push().
+  void push(std::uint32_t v, Mask scales) {
+    Entry& e = stack.emplace_back();
+    e.vertex = v;
+    e.scales = scales;
+  }
   std::vector<Entry> stack;
 
  private:
@@ -119,7 +125,7 @@ void nested_sphere_walk(const MeshGraph& graph, std::size_t num_vertices, const 
   for (int i = 0; i < num_radii; ++i) surely_inside[i] = radii[i] * radii[i] * (1.0 - 1e-6);
   scratch.begin(num_vertices);
   scratch.join(o, all);
-  scratch.stack.push_back({o, all});
+  scratch.push(o, all);
   while (!scratch.stack.empty()) {
     const auto [p, scales] = scratch.stack.back();
     scratch.stack.pop_back();
@@ -141,7 +147,7 @@ void nested_sphere_walk(const MeshGraph& graph, std::size_t num_vertices, const 
       if (fresh) {
         scratch.join(s->to, fresh);
         on_join(s->to, fresh);
-        scratch.stack.push_back({s->to, fresh});
+        scratch.push(s->to, fresh);
       }
     }
   }
