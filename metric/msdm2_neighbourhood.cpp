@@ -40,9 +40,11 @@ void reserve(SampleScratch& scratch, std::size_t count) {
 void collect_neighbourhood_sources(const MeshGraph& graph, const Vec3* positions, std::size_t num_vertices,
                                    std::uint32_t v, const double* h, int num_radii, WalkScratch& scratch,
                                    NeighbourhoodSources& out) {
-  // The walk of nested_sphere_walk with clip_to_sphere_neighbourhood, written out for this one use:
-  // it only needs each crossing's parameter t, which the clip computes anyway, so the clipped edge
-  // vector and its length (two more square roots and a division per crossing) are never formed.
+  // The traversal of nested_sphere_walk, written out for this one use: it only needs each crossing's
+  // parameter t, which the clip computes anyway, so the clipped edge vector and its length (two more
+  // square roots and a division per crossing) are never formed. The clipping rule is the reference
+  // implementation's for neighbourhoods, whose degenerate cases differ from the curvature walk's
+  // (clip_to_sphere_curvature) on purpose.
   using Mask = WalkScratch::Mask;
   const int k = num_radii;
   const Mask all = static_cast<Mask>((1u << k) - 1);
@@ -90,7 +92,8 @@ void collect_neighbourhood_sources(const MeshGraph& graph, const Vec3* positions
           entered |= static_cast<Mask>(1u << i);
           continue;
         }
-        // clip_to_sphere_neighbourhood's cases, in its order.
+        // The crossing of p + t·edge with the sphere, |p + t·edge - o|² = r²; the cases in the
+        // reference's order.
         if (a == 0.0) {  // a zero-length edge samples its far end each time it is met
           push(sources[i], w, w, 0.0);
           continue;

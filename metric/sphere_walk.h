@@ -1,6 +1,7 @@
-// Pieces shared by MSDM2's two sphere walks (curvature regions and neighbourhoods): per-thread
-// scratch with a visited-stamp array, and the two edge-clipping rules of the reference
-// implementation, which differ on purpose in their degenerate cases.
+// MSDM2's sphere walks: per-thread scratch with a visited-stamp array (shared by the curvature and
+// neighbourhood walks), the curvature walk's edge-clipping rule, and the nested walk the curvature
+// regions use. The neighbourhood walk (msdm2_neighbourhood.cpp) follows the same traversal with its
+// own clipping rule, written out there.
 #pragma once
 
 #include <algorithm>
@@ -68,26 +69,6 @@ inline bool clip_to_sphere_curvature(const Vec3& o, double r, const Vec3& p, Vec
   if (delta < 0.0) return true;
   const double t = (-b + std::sqrt(delta)) / (2.0 * a);
   if (t >= 1.0) return false;
-  edge *= t;
-  return true;
-}
-
-// The same for the neighbourhood walk, whose degenerate cases differ: a zero-length edge counts as
-// clipped (its far vertex is sampled each time it is met and never joins the region), a negative
-// discriminant or crossing parameter keeps the whole edge as "clipped", and a crossing at
-// t < 1e-16 is moved to t = 0.01 so the sample is not the start point again.
-inline bool clip_to_sphere_neighbourhood(const Vec3& o, double r, const Vec3& p, Vec3& edge) {
-  const Vec3 w = p - o;
-  const double a = edge.dot(edge);
-  const double b = 2.0 * edge.dot(w);
-  const double c = w.dot(w) - r * r;
-  const double delta = b * b - 4.0 * a * c;
-  if (a == 0.0) return true;
-  if (delta < 0.0) return true;
-  double t = (-b + std::sqrt(delta)) / (2.0 * a);
-  if (t < 0.0) return true;
-  if (t >= 1.0) return false;
-  if (t < 1e-16) t = 0.01;
   edge *= t;
   return true;
 }
