@@ -9,7 +9,37 @@
 
 namespace jt {
 
-Mesh split_non_manifold_like_cgal_loader(const Mesh& mesh, ManifoldSplitReport* report) {
+namespace {
+template <class Graph>
+VertexRings rings_of(const Graph& g) {
+  VertexRings rings;
+  const std::size_t nv = g.number_of_vertices();
+  rings.offsets.assign(nv + 1, 0);
+  rings.spokes.reserve(g.number_of_halfedges());
+  auto face_index = [&](typename Graph::Halfedge_index h) {
+    const auto f = g.face(h);
+    return f == Graph::null_face() ? std::int32_t(-1) : static_cast<std::int32_t>(f);
+  };
+  for (std::size_t v = 0; v < nv; ++v) {
+    const auto start = g.halfedge(typename Graph::Vertex_index(static_cast<typename Graph::size_type>(v)));
+    if (start != Graph::null_halfedge()) {
+      auto h = start;
+      // Bounded by the halfedge count, in case a cycle never returns (it always does in a valid
+      // structure).
+      for (std::size_t guard = 0; guard < g.number_of_halfedges(); ++guard) {
+        rings.spokes.push_back(
+            {static_cast<std::uint32_t>(g.source(h)), face_index(h), face_index(g.opposite(h))});
+        h = g.opposite(g.next(h));
+        if (h == start) break;
+      }
+    }
+    rings.offsets[v + 1] = static_cast<std::uint32_t>(rings.spokes.size());
+  }
+  return rings;
+}
+}  // namespace
+
+Mesh split_non_manifold_like_cgal_loader(const Mesh& mesh, ManifoldSplitReport* report, VertexRings* rings) {
   // Only the connectivity matters here; the halfedge mesh carries no coordinates.
   using Graph = CGAL::Surface_mesh<CGAL::Simple_cartesian<double>::Point_3>;
   using Vertex = Graph::Vertex_index;
@@ -54,6 +84,7 @@ Mesh split_non_manifold_like_cgal_loader(const Mesh& mesh, ManifoldSplitReport* 
                          static_cast<std::uint32_t>(corners[2])});
   }
   if (report) *report = counts;
+  if (rings) *rings = rings_of(g);
   return out;
 }
 

@@ -2,6 +2,8 @@
 #pragma once
 
 #include <cstddef>
+#include <cstdint>
+#include <vector>
 
 #include "core/mesh.h"
 
@@ -10,6 +12,22 @@ namespace jt {
 struct ManifoldSplitReport {
   std::size_t duplicated_corners = 0;  // vertex copies appended after the original vertices
   std::size_t dropped_faces = 0;       // faces that could not be added even with fresh copies
+};
+
+// Each vertex's neighbours as the halfedge structure circulates them: from the vertex's own halfedge
+// h (into the vertex), h -> opposite(next(h)) until back at h, which is how the reference
+// implementation's walks enumerate neighbours. Where several fans of faces meet at one vertex (which
+// add_face accepts when the fans are open), that cycle may cover only one of them: the reference's
+// walks then never see the others' neighbours from that vertex, and agreeing with it needs the same
+// neighbours.
+struct VertexRings {
+  struct Spoke {
+    std::uint32_t to;       // the neighbour w
+    std::int32_t face_in;   // the face holding w -> v, -1 on a border
+    std::int32_t face_out;  // the face holding v -> w, -1 on a border
+  };
+  std::vector<std::uint32_t> offsets;  // spokes of v: [offsets[v], offsets[v + 1])
+  std::vector<Spoke> spokes;
 };
 
 // Adds the faces one by one, in order, to a CGAL halfedge mesh (CGAL::Euler::add_face). A face that
@@ -21,7 +39,9 @@ struct ManifoldSplitReport {
 //
 // The result has only positions and faces: the original vertices keep their indices, copies are
 // appended, and surviving faces keep their relative order. On a manifold mesh it returns the same
-// geometry with an empty report.
-Mesh split_non_manifold_like_cgal_loader(const Mesh& mesh, ManifoldSplitReport* report = nullptr);
+// geometry with an empty report. With `rings`, also the halfedge structure's rings (above), indexed
+// like the result's vertices, faces numbered like the result's faces.
+Mesh split_non_manifold_like_cgal_loader(const Mesh& mesh, ManifoldSplitReport* report = nullptr,
+                                         VertexRings* rings = nullptr);
 
 }  // namespace jt

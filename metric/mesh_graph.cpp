@@ -67,6 +67,12 @@ MeshGraph::MeshGraph(const Mesh& mesh) {
   }
 }
 
+MeshGraph::MeshGraph(const VertexRings& rings) : offsets_(rings.offsets) {
+  if (offsets_.empty()) offsets_.assign(1, 0);
+  spokes_.reserve(rings.spokes.size());
+  for (const auto& s : rings.spokes) spokes_.push_back(Spoke{s.to, s.face_in, s.face_out});
+}
+
 std::vector<Vec3> unit_face_normals_or_nan(const Mesh& mesh) {
   std::vector<Vec3> normals(mesh.num_faces());
   tbb::parallel_for(std::size_t(0), mesh.num_faces(), [&](std::size_t f) {

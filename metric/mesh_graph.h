@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "core/manifold_split.h"
 #include "core/mesh.h"
 
 namespace jt::metric {
@@ -27,6 +28,9 @@ class MeshGraph {
  public:
   MeshGraph() : offsets_(1, 0) {}  // no vertices
   explicit MeshGraph(const jt::Mesh& mesh);
+  // The halfedge structure's rings, in their circulation order (see VertexRings): what MSDM2's walks
+  // use, so that they meet the neighbours the reference implementation meets.
+  explicit MeshGraph(const jt::VertexRings& rings);
 
   std::size_t num_vertices() const { return offsets_.size() - 1; }
   const Spoke* begin(std::uint32_t v) const { return spokes_.data() + offsets_[v]; }

@@ -4,6 +4,7 @@
 #include <tbb/parallel_for.h>
 #include <tbb/parallel_invoke.h>
 #include <tbb/parallel_reduce.h>
+#include <tbb/task_group.h>
 
 #include <array>
 #include <cmath>
@@ -67,16 +68,28 @@ Mesh referenced_only(const Mesh& input, std::vector<std::int64_t>& old_to_new) {
 }
 }  // namespace
 
-Msdm2Mesh::Msdm2Mesh(const Mesh& input)
-    : mesh(split_non_manifold_like_cgal_loader(
-          referenced_only(require_faces(input, "input"), input_to_mesh))) {
+Msdm2Mesh::Msdm2Mesh(const Mesh& input, bool build_tree) {
+  VertexRings rings;
+  mesh = split_non_manifold_like_cgal_loader(referenced_only(require_faces(input, "input"), input_to_mesh),
+                                             nullptr, &rings);
+  auto rest = [&] {
+    // The halfedge structure's rings, not the faces' edges: where several fans meet at a vertex the
+    // reference's walks see only some of its neighbours (VertexRings), which moved MSDM2 by up to
+    // 9e-4 on Draco qp8 output.
+    graph = MeshGraph(rings);
+    face_normals = unit_face_normals_or_nan(mesh);
+    largest_side = metric::largest_side(mesh);
+  };
   // The AABB tree is built serially by CGAL: build it while the other pieces use the other cores.
-  tbb::parallel_invoke([&] { projector = std::make_shared<const SurfaceProjector>(mesh); },
-                       [&] {
-                         graph = MeshGraph(mesh);
-                         face_normals = unit_face_normals_or_nan(mesh);
-                         largest_side = metric::largest_side(mesh);
-                       });
+  if (build_tree)
+    tbb::parallel_invoke([&] { projector(); }, rest);
+  else
+    rest();
+}
+
+const SurfaceProjector& Msdm2Mesh::projector() const {
+  std::call_once(tree_built_, [&] { projector_ = std::make_unique<const SurfaceProjector>(mesh); });
+  return *projector_;
 }
 
 std::vector<double> Msdm2Mesh::to_input_vertices(const std::vector<double>& values) const {
@@ -156,10 +169,11 @@ double msdm2_direction(const Msdm2Mesh& a, const Msdm2Mesh& b, const Msdm2Radii&
   // Projections are done once, not per scale.
   std::vector<PointPair> points(n);
   std::vector<std::uint32_t> face(n);
+  const SurfaceProjector& tree = b.projector();
   tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, 512),
                     [&](const tbb::blocked_range<std::size_t>& r) {
                       for (std::size_t v = r.begin(); v != r.end(); ++v) {
-                        const auto hit = b.projector->closest(a.mesh.positions[v]);
+                        const auto hit = tree.closest(a.mesh.positions[v]);
                         points[v] = {a.mesh.positions[v], hit.point};
                         face[v] = hit.face;
                       }
@@ -224,13 +238,15 @@ double msdm2_direction(const Msdm2Mesh& a, const Msdm2Mesh& b, const Msdm2Radii&
   return finish_direction(ld_sum, scales, mld);
 }
 
-Msdm2Result msdm2(const Msdm2Reference& reference, const Mesh& test, bool want_maps) {
-  return msdm2(reference, Msdm2Mesh(test), want_maps);
-}
-
-Msdm2Result msdm2(const Msdm2Reference& reference, const Msdm2Mesh& test, bool want_maps) {
+namespace {
+// The symmetric score with `test` prepared but perhaps without its AABB tree. Only the ref -> test
+// direction projects onto the test mesh, so the tree (about 50 ms of serial CGAL work on lionstatue)
+// is built on one core while the curvature fields and the test -> ref direction use the others.
+Msdm2Result score(const Msdm2Reference& reference, const Msdm2Mesh& test, bool want_maps) {
   const Msdm2Mesh& ref = reference.prepared();
   const int scales = reference.options().scales;
+  tbb::task_group tree;
+  tree.run([&] { test.projector(); });
 
   // test -> ref uses radii from the test mesh's L on both meshes, ref -> test the reference's. The
   // test's fields for both directions come from one walk per vertex (shared when the L agree).
@@ -252,15 +268,19 @@ Msdm2Result msdm2(const Msdm2Reference& reference, const Msdm2Mesh& test, bool w
   const std::vector<Field> ref_at_ref = reference.curvature(ref_radii.curvature, ref.largest_side);
 
   Msdm2Result result;
-  tbb::parallel_invoke(
-      [&] {
-        result.test_to_ref = msdm2_direction(test, ref, test_radii, test_at_test, ref_at_test,
-                                             want_maps ? &result.test_map : nullptr);
-      },
-      [&] {
-        result.ref_to_test = msdm2_direction(ref, test, ref_radii, ref_at_ref, test_at_ref,
-                                             want_maps ? &result.ref_map : nullptr, reference.samples());
-      });
+  auto test_to_ref = [&] {
+    result.test_to_ref = msdm2_direction(test, ref, test_radii, test_at_test, ref_at_test,
+                                         want_maps ? &result.test_map : nullptr);
+  };
+  auto ref_to_test = [&] {
+    result.ref_to_test = msdm2_direction(ref, test, ref_radii, ref_at_ref, test_at_ref,
+                                         want_maps ? &result.ref_map : nullptr, reference.samples());
+  };
+  // The ref -> test direction starts as soon as the tree is there; waiting on the group also lends
+  // this thread to the test -> ref direction's chunks meanwhile.
+  tree.run(test_to_ref);
+  tree.wait();
+  ref_to_test();
   result.symmetric = (result.test_to_ref + result.ref_to_test) / 2;
   // The split's vertex copies count in the means but are not vertices of the caller's meshes, and
   // unreferenced input vertices take no part.
@@ -269,6 +289,16 @@ Msdm2Result msdm2(const Msdm2Reference& reference, const Msdm2Mesh& test, bool w
     result.ref_map = ref.to_input_vertices(result.ref_map);
   }
   return result;
+}
+}  // namespace
+
+Msdm2Result msdm2(const Msdm2Reference& reference, const Mesh& test, bool want_maps) {
+  const Msdm2Mesh prepared(test, /*build_tree=*/false);
+  return score(reference, prepared, want_maps);
+}
+
+Msdm2Result msdm2(const Msdm2Reference& reference, const Msdm2Mesh& test, bool want_maps) {
+  return score(reference, test, want_maps);
 }
 
 Msdm2Result msdm2(const Mesh& reference, const Mesh& test, bool want_maps, Msdm2Options options) {
@@ -279,8 +309,8 @@ Msdm2Result msdm2(const Mesh& reference, const Mesh& test, bool want_maps, Msdm2
   // only add the cost of storing them.
   options.sample_cache_bytes = 0;
   tbb::parallel_invoke([&] { ref = std::make_unique<Msdm2Reference>(reference, options); },
-                       [&] { prepared_test = std::make_unique<Msdm2Mesh>(test); });
-  return msdm2(*ref, *prepared_test, want_maps);
+                       [&] { prepared_test = std::make_unique<Msdm2Mesh>(test, /*build_tree=*/false); });
+  return score(*ref, *prepared_test, want_maps);
 }
 
 }  // namespace jt::metric

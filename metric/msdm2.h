@@ -14,6 +14,7 @@
 #include <cstdint>
 #include <map>
 #include <memory>
+#include <mutex>
 #include <vector>
 
 #include "core/mesh.h"
@@ -35,18 +36,23 @@ struct Msdm2Options {
 // split like the reference's loader (split_non_manifold_like_cgal_loader), adjacency, face normals,
 // L (largest bounding-box side) and the AABB tree over its faces.
 struct Msdm2Mesh {
-  explicit Msdm2Mesh(const jt::Mesh& input);
+  // With `build_tree` false the AABB tree is built on first use of projector(), so that a caller
+  // can build it (serial CGAL work) while doing what does not need it.
+  explicit Msdm2Mesh(const jt::Mesh& input, bool build_tree = true);
+  // The AABB tree over the faces; thread-safe, the first caller builds it when the constructor did not.
+  const SurfaceProjector& projector() const;
   // Per-vertex values of `mesh` carried back to the input's vertices; 0 for unreferenced ones.
   std::vector<double> to_input_vertices(const std::vector<double>& values) const;
 
-  // Declared before `mesh`, which is initialised from it.
   std::vector<std::int64_t> input_to_mesh;  // per input vertex, its index in `mesh` or -1
   jt::Mesh mesh;  // geometry after the split: the kept input vertices in order, then the copies
   MeshGraph graph;
   std::vector<jt::Vec3> face_normals;
   double largest_side = 0.0;
-  // Shared so other metrics over the same geometry can reuse the tree.
-  std::shared_ptr<const SurfaceProjector> projector;
+
+ private:
+  mutable std::once_flag tree_built_;
+  mutable std::unique_ptr<const SurfaceProjector> projector_;
 };
 
 // The radii one direction uses, from the mapped mesh's L; computed with the reference's own

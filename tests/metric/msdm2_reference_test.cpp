@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "codecs/draco_codec.h"
 #include "core/mesh_io.h"
 #include "metric/msdm2.h"
 #include "support/test_support.h"
@@ -76,6 +77,22 @@ TEST(Msdm2Reference, EveryCsvPairWithinOnePercent) {
   EXPECT_GT(compared, 60u);
   std::cout << "[ msdm2 ] " << compared << " values compared; worst relative difference " << worst << " ("
             << worst_what << ")\n";
+}
+
+// A pair the CSV does not have, where Draco's 8-bit quantization welds human_woman into vertices at
+// which a closed umbrella and open fans meet (53 non-manifold vertices). The reference's walks see
+// only the umbrella their halfedge cycle covers; with every neighbour seen instead, MSDM2 was off by
+// 9e-4. The expected values were measured with the reference implementation (MEPP2's filter, built
+// from its sources) on this mesh written out as OBJ, printed to 17 digits.
+TEST(Msdm2Reference, PinchedVerticesOfDracoQp8AgreeWithTheReference) {
+  JT_REQUIRE_SHARED();
+  const jt::Mesh ref = jt::load_mesh((jt::test::shared_dir() / "meshes" / "human_woman.obj").string()).mesh;
+  jt::codecs::EncodeOptions options;
+  options.qp = 8;
+  const jt::Mesh test = jt::codecs::encode(ref, options).decoded;
+  const auto r = jt::metric::msdm2(jt::metric::Msdm2Reference(ref), test);
+  EXPECT_NEAR(r.test_to_ref, 0.54575846609752543, 1e-8);
+  EXPECT_NEAR(r.ref_to_test, 0.47664004964747647, 1e-8);
 }
 
 }  // namespace
