@@ -120,7 +120,10 @@ Msdm2Options checked(Msdm2Options options) {
 }  // namespace
 
 Msdm2Reference::Msdm2Reference(const Mesh& reference, Msdm2Options options)
-    : options_(checked(options)), mesh_(std::make_unique<Msdm2Mesh>(reference)) {
+    : options_(checked(options)), mesh_(std::make_unique<Msdm2Mesh>(reference, /*build_tree=*/false)) {
+  // Nothing below needs the AABB tree: CGAL builds it on one core meanwhile.
+  tbb::task_group tree;
+  tree.run([&] { mesh_->projector(); });
   const auto radii = msdm2_radii(mesh_->largest_side, options_.scales).curvature;
   const auto fields = curvature_of(*mesh_, radii, std::vector<double>(radii.size(), mesh_->largest_side));
   for (std::size_t i = 0; i < radii.size(); ++i) cache_[radii[i]] = fields[i];
@@ -129,6 +132,7 @@ Msdm2Reference::Msdm2Reference(const Mesh& reference, Msdm2Options options)
   const auto h = msdm2_radii(mesh_->largest_side, options_.scales).neighbourhood;
   samples_ = Msdm2SampleCache::build(mesh_->graph, mesh_->mesh.positions, field_ptrs, h.data(),
                                      options_.scales, options_.sample_cache_bytes);
+  tree.wait();
 }
 
 std::vector<Field> Msdm2Reference::curvature(const std::vector<double>& radii, double L) const {
@@ -308,6 +312,7 @@ Msdm2Result msdm2(const Mesh& reference, const Mesh& test, bool want_maps, Msdm2
   // A one-off comparison walks the reference's neighbourhoods once either way: caching them would
   // only add the cost of storing them.
   options.sample_cache_bytes = 0;
+  // The test's tree is left to score(), where it overlaps the curvature and the test -> ref direction.
   tbb::parallel_invoke([&] { ref = std::make_unique<Msdm2Reference>(reference, options); },
                        [&] { prepared_test = std::make_unique<Msdm2Mesh>(test, /*build_tree=*/false); });
   return score(*ref, *prepared_test, want_maps);
