@@ -29,6 +29,18 @@ inline void push(std::vector<SampleSource>& sources, std::uint32_t p, std::uint3
   s.t = t;
 }
 
+// The fields one sample reads at one scale.
+struct FieldAtScale {
+  explicit FieldAtScale(const SampleField& f)
+      : pts(f.points), curv(f.curvature + f.scale), k(static_cast<std::size_t>(f.num_scales)) {}
+  const CurvaturePair& at(std::uint32_t u) const { return curv[u * k]; }
+  // C_A at the sample: (1-t)·C_A(p) + t·C_A(w).
+  double c1(const SampleSource& s) const { return (1 - s.t) * at(s.p).a + s.t * at(s.w).a; }
+  const PointPair* pts;
+  const CurvaturePair* curv;
+  std::size_t k;
+};
+
 void reserve(SampleScratch& scratch, std::size_t count) {
   if (scratch.c1.size() >= count) return;
   scratch.c1.resize(count);
@@ -140,20 +152,17 @@ ASideMoments a_side_moments(const SampleSource* sources, std::size_t count, std:
   reserve(scratch, count);
   double* c1 = scratch.c1.data();
   double* e = scratch.exponent.data();
-  const PointPair* pts = field.points;
-  const CurvaturePair* curv = field.curvature + field.scale;
-  const std::size_t k = static_cast<std::size_t>(field.num_scales);
-  const Vec3& origin = pts[v].a;
+  const FieldAtScale f(field);
+  const Vec3& origin = f.pts[v].a;
   for (std::size_t j = 0; j < first_on_sphere; ++j) {
     const SampleSource& s = sources[j];
-    const Vec3& pa = pts[s.p].a;
-    c1[j] = (1 - s.t) * curv[s.p * k].a + s.t * curv[s.w * k].a;
-    e[j] = -(pa + s.t * (pts[s.w].a - pa) - origin).squaredNorm() * scale.inv_two_var;
+    const Vec3& pa = f.pts[s.p].a;
+    c1[j] = f.c1(s);
+    e[j] = -(pa + s.t * (f.pts[s.w].a - pa) - origin).squaredNorm() * scale.inv_two_var;
   }
   exponentiate(e, first_on_sphere);
   for (std::size_t j = first_on_sphere; j < count; ++j) {
-    const SampleSource& s = sources[j];
-    c1[j] = (1 - s.t) * curv[s.p * k].a + s.t * curv[s.w * k].a;
+    c1[j] = f.c1(sources[j]);
     e[j] = scale.on_sphere_weight;
   }
   double sw1 = 0, sc1 = 0;
@@ -174,20 +183,16 @@ double local_distortion(const SampleSource* sources, std::size_t count, std::uin
   double* d1 = scratch.c1.data();  // c₁ - μ₁
   double* c2 = scratch.c2.data();
   double* e = scratch.exponent.data();
-  const PointPair* pts = field.points;
-  const CurvaturePair* curv = field.curvature + field.scale;
-  const std::size_t k = static_cast<std::size_t>(field.num_scales);
-  const Vec3& origin_b = pts[v].b;
+  const FieldAtScale f(field);
+  const Vec3& origin_b = f.pts[v].b;
   // Exponents first, then the exponentials in a loop of their own (which vectorises), then the sums
   // in sample order.
   for (std::size_t j = 0; j < count; ++j) {
     const SampleSource& s = sources[j];
-    const Vec3& pb = pts[s.p].b;
-    const Vec3 at_b = pb + s.t * (pts[s.w].b - pb);
-    const CurvaturePair& cp = curv[s.p * k];
-    const CurvaturePair& cw = curv[s.w * k];
-    d1[j] = (1 - s.t) * cp.a + s.t * cw.a - a.mu1;
-    c2[j] = (1 - s.t) * cp.b + s.t * cw.b;
+    const Vec3& pb = f.pts[s.p].b;
+    const Vec3 at_b = pb + s.t * (f.pts[s.w].b - pb);
+    d1[j] = f.c1(s) - a.mu1;
+    c2[j] = (1 - s.t) * f.at(s.p).b + s.t * f.at(s.w).b;
     e[j] = -(at_b - origin_b).squaredNorm() * scale.inv_two_var;
   }
   exponentiate(e, count);
