@@ -9,8 +9,10 @@
 #include <vector>
 
 #include "core/manifold_split.h"
+#include "core/mesh_io.h"
 #include "core/primitives.h"
 #include "metric/mesh_graph.h"
+#include "support/test_support.h"
 
 namespace {
 
@@ -58,6 +60,46 @@ TEST(VertexRings, CoverOneUmbrellaWhereSeveralMeetAtAVertex) {
   EXPECT_EQ(neighbours(from_rings, 0), (Neighbours{{3, 0, -1}, {6, -1, 0}}));
   // Every other vertex lies in one umbrella, where the ring is complete.
   for (std::uint32_t v = 1; v < 8; ++v) EXPECT_EQ(neighbours(from_rings, v), neighbours(from_faces, v)) << v;
+}
+
+// Each spoke's faces must be the split mesh's faces (same numbering) holding w -> v and v -> w.
+jt::ManifoldSplitReport expect_spokes_name_their_faces(const jt::Mesh& mesh) {
+  jt::VertexRings rings;
+  jt::ManifoldSplitReport report;
+  const jt::Mesh split = jt::split_non_manifold_like_cgal_loader(mesh, &report, &rings);
+  auto holds = [&](std::int32_t f, std::uint32_t from, std::uint32_t to) {
+    const jt::Tri& t = split.faces[static_cast<std::size_t>(f)];
+    for (int i = 0; i < 3; ++i)
+      if (t[i] == from && t[(i + 1) % 3] == to) return true;
+    return false;
+  };
+  EXPECT_EQ(rings.offsets.size(), split.num_vertices() + 1);
+  for (std::uint32_t v = 0; v < split.num_vertices(); ++v)
+    for (std::uint32_t i = rings.offsets[v]; i < rings.offsets[v + 1]; ++i) {
+      const auto& s = rings.spokes[i];
+      EXPECT_TRUE(s.face_in >= 0 || s.face_out >= 0);
+      EXPECT_TRUE(s.face_in < 0 || holds(s.face_in, s.to, v)) << v << " " << s.to;
+      EXPECT_TRUE(s.face_out < 0 || holds(s.face_out, v, s.to)) << v << " " << s.to;
+    }
+  return report;
+}
+
+TEST(VertexRings, SpokesNameTheSplitMeshFaces) {
+  expect_spokes_name_their_faces(jt::make_grid_plane(6, 1.0));
+  jt::Mesh pinched;
+  for (int i = 0; i < 8; ++i) pinched.positions.push_back({double(i), double(i * i % 7), double(i % 3)});
+  // Includes a face that cannot be added as it is (an edge already used in that direction), so the
+  // split duplicates corners and numbers faces past it.
+  pinched.faces = {{0, 6, 3}, {0, 5, 7}, {0, 7, 2}, {0, 1, 4}, {0, 2, 5}, {0, 6, 1}, {0, 6, 3}};
+  EXPECT_GT(expect_spokes_name_their_faces(pinched).duplicated_corners, 0u);
+}
+
+TEST(VertexRings, SpokesNameTheFacesOfANonManifoldSharedMesh) {
+  JT_REQUIRE_SHARED();
+  // lionstatue.obj is non-manifold: the split duplicates corners of some faces.
+  const auto report = expect_spokes_name_their_faces(
+      jt::load_mesh((jt::test::shared_dir() / "meshes" / "lionstatue.obj").string()).mesh);
+  EXPECT_GT(report.duplicated_corners, 0u);
 }
 
 }  // namespace
