@@ -41,6 +41,19 @@ struct FieldAtScale {
   std::size_t k;
 };
 
+// Σw and the weighted mean Σwc/Σw, summed in sample order.
+struct WeightedMean {
+  double sum_w, mean;
+};
+WeightedMean weighted_mean(const double* w, const double* c, std::size_t count) {
+  double sw = 0, swc = 0;
+  for (std::size_t j = 0; j < count; ++j) {
+    sw += w[j];
+    swc += w[j] * c[j];
+  }
+  return {sw, swc / sw};
+}
+
 void reserve(SampleScratch& scratch, std::size_t count) {
   if (scratch.c1.size() >= count) return;
   scratch.c1.resize(count);
@@ -165,12 +178,7 @@ ASideMoments a_side_moments(const SampleSource* sources, std::size_t count, std:
     c1[j] = f.c1(sources[j]);
     e[j] = scale.on_sphere_weight;
   }
-  double sw1 = 0, sc1 = 0;
-  for (std::size_t j = 0; j < count; ++j) {
-    sw1 += e[j];
-    sc1 += e[j] * c1[j];
-  }
-  const double mu1 = sc1 / sw1;
+  const auto [sw1, mu1] = weighted_mean(e, c1, count);
   double var1 = 0;
   for (std::size_t j = 0; j < count; ++j) var1 += e[j] * (c1[j] - mu1) * (c1[j] - mu1);
   return {sw1, mu1, std::sqrt(var1 / sw1)};
@@ -196,12 +204,7 @@ double local_distortion(const SampleSource* sources, std::size_t count, std::uin
     e[j] = -(at_b - origin_b).squaredNorm() * scale.inv_two_var;
   }
   exponentiate(e, count);
-  double sw2 = 0, sc2 = 0;
-  for (std::size_t j = 0; j < count; ++j) {
-    sw2 += e[j];
-    sc2 += e[j] * c2[j];
-  }
-  const double mu2 = sc2 / sw2;
+  const auto [sw2, mu2] = weighted_mean(e, c2, count);
   double var2 = 0, cov = 0;
   for (std::size_t j = 0; j < count; ++j) {
     var2 += e[j] * (c2[j] - mu2) * (c2[j] - mu2);
