@@ -249,6 +249,18 @@ namespace {
 Msdm2Result score(const Msdm2Reference& reference, const Msdm2Mesh& test, bool want_maps) {
   const Msdm2Mesh& ref = reference.prepared();
   const int scales = reference.options().scales;
+  // An exact copy has no distortion. The reference's closest-point ties say otherwise on meshes whose
+  // separate fans or components share vertex positions (lionstatue 0.0154 and teapot 0.0557 against
+  // themselves, in both implementations): a vertex can be matched to a coincident copy whose
+  // curvature differs. Only exact copies are caught; a near-copy keeps that floor, as in the reference.
+  if (ref.mesh.positions == test.mesh.positions && ref.mesh.faces == test.mesh.faces) {
+    Msdm2Result none;
+    if (want_maps) {
+      none.test_map = test.to_input_vertices(std::vector<double>(test.mesh.num_vertices(), 0.0));
+      none.ref_map = ref.to_input_vertices(std::vector<double>(ref.mesh.num_vertices(), 0.0));
+    }
+    return none;
+  }
   tbb::task_group tree;
   tree.run([&] { test.projector(); });
 

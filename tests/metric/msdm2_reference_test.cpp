@@ -95,4 +95,22 @@ TEST(Msdm2Reference, PinchedVerticesOfDracoQp8AgreeWithTheReference) {
   EXPECT_NEAR(r.ref_to_test, 0.47664004964747647, 1e-8);
 }
 
+// lionstatue's split gives some vertices coincident copies (border vertices of other fans). A vertex
+// can then be matched to a copy whose curvature differs, so the reference scores the mesh 0.0154
+// against itself, and so do we against a copy moved by 1e-12. An exact copy scores 0.
+TEST(Msdm2Reference, AnExactCopyScoresZeroDespiteCoincidentVertices) {
+  JT_REQUIRE_SHARED();
+  const jt::Mesh lion = jt::load_mesh((jt::test::shared_dir() / "meshes" / "lionstatue.obj").string()).mesh;
+  jt::Mesh nudged = lion;
+  nudged.positions[0].z() += 1e-12;
+  const jt::metric::Msdm2Reference ref(lion);
+  EXPECT_NEAR(jt::metric::msdm2(ref, nudged).symmetric, 0.0153874, 1e-6);
+  const auto r = jt::metric::msdm2(ref, lion, true);
+  EXPECT_EQ(r.symmetric, 0.0);
+  EXPECT_EQ(r.test_to_ref, 0.0);
+  EXPECT_EQ(r.ref_to_test, 0.0);
+  ASSERT_EQ(r.test_map.size(), lion.num_vertices());
+  for (double v : r.test_map) EXPECT_EQ(v, 0.0);
+}
+
 }  // namespace
