@@ -7,7 +7,8 @@
 // reference uses normals stored in the file, which makes a Draco-decoded file that carries the
 // original's normals look almost undistorted); polygons are triangulated by the loader (the
 // reference works on the polygons, so quad meshes differ by up to 45%); unreferenced vertices are
-// ignored (the reference crashes on them).
+// ignored (the reference crashes on them); an exact copy of the reference scores 0 (the reference's
+// closest-point ties give meshes with coincident vertices a nonzero score against themselves).
 #pragma once
 
 #include <cstddef>
