@@ -154,9 +154,7 @@ void collect_neighbourhood_sources(const MeshGraph& graph, const Vec3* positions
 NeighbourhoodScale::NeighbourhoodScale(double h) {
   const double sigma = h / 2;
   inv_two_var = 1.0 / (2.0 * sigma * sigma);
-  h_sq = h * h;
-  on_sphere = -h_sq * inv_two_var;
-  on_sphere_weight = gaussian_exp(on_sphere);
+  on_sphere_weight = gaussian_exp(-(h * h) * inv_two_var);
 }
 
 ASideMoments a_side_moments(const SampleSource* sources, std::size_t count, std::size_t first_on_sphere,

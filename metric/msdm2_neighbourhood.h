@@ -58,10 +58,8 @@ void collect_neighbourhood_sources(const MeshGraph& graph, const jt::Vec3* posit
 // The constants of one neighbourhood radius h: Gaussian weights exp(-d²/2σ²) with σ = h/2.
 struct NeighbourhoodScale {
   explicit NeighbourhoodScale(double h);
-  double inv_two_var = 0.0;  // 1/(2σ²)
-  double h_sq = 0.0;
-  double on_sphere = 0.0;         // the exponent of a point on the sphere, -h²/(2σ²)
-  double on_sphere_weight = 0.0;  // its weight (gaussian_exp of it)
+  double inv_two_var = 0.0;       // 1/(2σ²)
+  double on_sphere_weight = 0.0;  // the weight of a point on the sphere, gaussian_exp(-h²/(2σ²))
 };
 
 // Per-sample arrays, reused across vertices so that no evaluation allocates once they have grown.
