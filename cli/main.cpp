@@ -1,11 +1,10 @@
-#include "cli/command_registry.h"
-
-#include <malloc.h>
-
 #include <algorithm>
 #include <exception>
 #include <iostream>
 #include <map>
+
+#include "cli/command_registry.h"
+#include "core/process_memory.h"
 
 namespace jt::cli {
 std::vector<CommandInfo>& command_registry() {
@@ -15,18 +14,15 @@ std::vector<CommandInfo>& command_registry() {
 }  // namespace jt::cli
 
 int main(int argc, char** argv) {
-  // First writes to fresh pages are expensive on VMs (measured ~4 ms/MB here): keep freed memory in
-  // the process so the loaders' and metrics' large buffers are reused rather than returned to the
-  // kernel and faulted in again (FMPD reference side 94 -> 49 ms CPU on igea).
-  mallopt(M_MMAP_THRESHOLD, 256 << 20);
-  mallopt(M_TRIM_THRESHOLD, 512 << 20);
+  // The loaders' and metrics' large buffers are reused rather than faulted in again (FMPD reference
+  // side 94 -> 49 ms CPU on igea).
+  jt::keep_freed_memory_in_process();
   CLI::App app{"jodtune: choose Draco quantization and QEM levels of detail from predicted visibility (JOD)"};
   app.require_subcommand(1);
   app.set_version_flag("--version", "jodtune 0.1.0");
 
   auto& commands = jt::cli::command_registry();
-  std::sort(commands.begin(), commands.end(),
-            [](const auto& a, const auto& b) { return a.name < b.name; });
+  std::sort(commands.begin(), commands.end(), [](const auto& a, const auto& b) { return a.name < b.name; });
   std::map<CLI::App*, std::function<int()>> runners;
   for (const auto& command : commands) {
     CLI::App* sub = app.add_subcommand(command.name, command.description);

@@ -3,11 +3,17 @@
 #include <benchmark/benchmark.h>
 
 #include "core/mesh_io.h"
+#include "core/process_memory.h"
 #include "metric/curvature_tensor.h"
 #include "metric/msdm2.h"
 #include "support/test_support.h"
 
 namespace {
+
+// As the jodtune executable does: the calls after the first then measure what a tuner, which scores
+// many candidates in one process, gets (the first call in a fresh process also pays for faulting its
+// pages in).
+const bool kMemoryKept = (jt::keep_freed_memory_in_process(), true);
 
 struct Pair {
   jt::Mesh reference, test;
