@@ -5,7 +5,6 @@
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
-#include <numeric>
 #include <stdexcept>
 
 namespace jt::metric {
@@ -80,21 +79,20 @@ Vec3 closest_point_on_triangle(const Vec3& p, const Vec3& a, const Vec3& b, cons
 ClosestPointBvh::ClosestPointBvh(const Mesh& target) {
   if (target.faces.empty()) throw std::invalid_argument("ClosestPointBvh: the target mesh has no faces");
   const auto n = static_cast<std::uint32_t>(target.faces.size());
-  std::vector<Vec3> centroids(n);
+  std::vector<BuildItem> items(n);
   for (std::uint32_t f = 0; f < n; ++f) {
     const Tri& t = target.faces[f];
-    centroids[f] = (target.positions[t[0]] + target.positions[t[1]] + target.positions[t[2]]) / 3.0;
+    const Vec3 c = (target.positions[t[0]] + target.positions[t[1]] + target.positions[t[2]]) / 3.0;
+    items[f] = {{c.x(), c.y(), c.z()}, f};
   }
-  std::vector<std::uint32_t> order(n);
-  std::iota(order.begin(), order.end(), 0u);
   nodes_.resize(subtree_nodes(n));
   triangles_.resize(n);
   face_of_.resize(n);
   slot_of_.resize(n);
-  // The split only permutes `order`; the leaves are filled from it after.
-  build(0, 0, n, order, centroids);
+  // The split only permutes `items`; the leaves are filled from it after.
+  build(0, items.data(), items.data() + n, items.data());
   for (std::uint32_t slot = 0; slot < n; ++slot) {
-    const std::uint32_t f = order[slot];
+    const std::uint32_t f = items[slot].face;
     const Tri& t = target.faces[f];
     triangles_[slot] = {target.positions[t[0]], target.positions[t[1]], target.positions[t[2]]};
     face_of_[slot] = f;
@@ -125,37 +123,38 @@ ClosestPointBvh::ClosestPointBvh(const Mesh& target) {
   }
 }
 
-std::uint32_t ClosestPointBvh::build(std::uint32_t node, std::uint32_t begin, std::uint32_t end,
-                                     std::vector<std::uint32_t>& order, const std::vector<Vec3>& centroids) {
-  const std::uint32_t n = end - begin;
+void ClosestPointBvh::build(std::uint32_t node, BuildItem* begin, BuildItem* end, const BuildItem* first) {
+  const auto n = static_cast<std::uint32_t>(end - begin);
   if (n <= kLeafSize) {
-    nodes_[node].first_or_right = begin;
+    nodes_[node].first_or_right = static_cast<std::uint32_t>(begin - first);
     nodes_[node].count = n;
-    return node;
+    return;
   }
   // Median split across the centroids' widest axis.
-  Vec3 lo = Vec3::Constant(HUGE_VAL), hi = -lo;
-  for (std::uint32_t i = begin; i < end; ++i) {
-    lo = lo.cwiseMin(centroids[order[i]]);
-    hi = hi.cwiseMax(centroids[order[i]]);
-  }
+  double lo[3] = {HUGE_VAL, HUGE_VAL, HUGE_VAL}, hi[3] = {-HUGE_VAL, -HUGE_VAL, -HUGE_VAL};
+  for (const BuildItem* it = begin; it != end; ++it)
+    for (int k = 0; k < 3; ++k) {
+      lo[k] = std::min(lo[k], it->centroid[k]);
+      hi[k] = std::max(hi[k], it->centroid[k]);
+    }
   int axis = 0;
-  (hi - lo).maxCoeff(&axis);
-  const std::uint32_t mid = begin + n / 2;
-  std::nth_element(order.begin() + begin, order.begin() + mid, order.begin() + end,
-                   [&](std::uint32_t x, std::uint32_t y) { return centroids[x][axis] < centroids[y][axis]; });
+  for (int k = 1; k < 3; ++k)
+    if (hi[k] - lo[k] > hi[axis] - lo[axis]) axis = k;
+  BuildItem* mid = begin + n / 2;
+  std::nth_element(begin, mid, end, [axis](const BuildItem& x, const BuildItem& y) {
+    return x.centroid[axis] < y.centroid[axis];
+  });
   const std::uint32_t right = node + 1 + subtree_nodes(n / 2);
   nodes_[node].first_or_right = right;
   nodes_[node].count = 0;
-  auto left_half = [&] { build(node + 1, begin, mid, order, centroids); };
-  auto right_half = [&] { build(right, mid, end, order, centroids); };
+  auto left_half = [&] { build(node + 1, begin, mid, first); };
+  auto right_half = [&] { build(right, mid, end, first); };
   if (n > 8192)
     tbb::parallel_invoke(left_half, right_half);
   else {
     left_half();
     right_half();
   }
-  return node;
 }
 
 void ClosestPointBvh::test_face(std::uint32_t slot, const Vec3& p, SurfaceProjector::Hit& best) const {
@@ -180,12 +179,15 @@ SurfaceProjector::Hit ClosestPointBvh::closest(const Vec3& p, std::uint32_t seed
   best.face = std::numeric_limits<std::uint32_t>::max();
   best.squared_distance = HUGE_VAL;
   if (seed < slot_of_.size()) test_face(slot_of_[seed], p, best);
+  // Written so that the compiler emits max and conditional moves: the pruning decisions are
+  // unpredictable, and a mispredicted branch per node cost more than the box tests themselves.
   auto box_distance = [&](const Node& node) {
     double sum = 0.0;
     for (int k = 0; k < 3; ++k) {
       const double below = static_cast<double>(node.lo[k]) - p[k];
       const double above = p[k] - static_cast<double>(node.hi[k]);
-      const double d = std::max(0.0, std::max(below, above));
+      double d = below > above ? below : above;
+      d = d > 0.0 ? d : 0.0;
       sum += d * d;
     }
     return sum;
@@ -199,7 +201,6 @@ SurfaceProjector::Hit ClosestPointBvh::closest(const Vec3& p, std::uint32_t seed
   std::uint32_t current = 0;
   for (;;) {
     const Node& node = nodes_[current];
-    bool descend = false;
     if (node.count) {
       test_leaf(node, p, best);
     } else {
@@ -209,15 +210,17 @@ SurfaceProjector::Hit ClosestPointBvh::closest(const Vec3& p, std::uint32_t seed
       const bool left_first = dl <= dr;
       const std::uint32_t near = left_first ? left : right, far = left_first ? right : left;
       const double d_near = left_first ? dl : dr, d_far = left_first ? dr : dl;
-      if (d_far <= bound) stack[top++] = {far, d_far};
+      // The far child is pushed unconditionally and kept only when it can hold a closer face.
+      stack[top] = {far, d_far};
+      top += d_far <= bound;
       if (d_near <= bound) {
         current = near;
-        descend = true;
+        continue;
       }
     }
-    if (descend) continue;
     // The next pending box that can still hold something as close as the best.
-    while (top > 0 && stack[top - 1].distance > best.squared_distance * kPruneMargin) --top;
+    const double bound = best.squared_distance * kPruneMargin;
+    while (top > 0 && stack[top - 1].distance > bound) --top;
     if (top == 0) break;
     current = stack[--top].node;
   }

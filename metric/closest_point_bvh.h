@@ -44,8 +44,12 @@ class ClosestPointBvh {
     jt::Vec3 a, b, c;
   };
 
-  std::uint32_t build(std::uint32_t node, std::uint32_t begin, std::uint32_t end,
-                      std::vector<std::uint32_t>& order, const std::vector<jt::Vec3>& centroids);
+  // A face and its centroid, partitioned in place by the build (no indirection in the comparisons).
+  struct BuildItem {
+    double centroid[3];
+    std::uint32_t face;
+  };
+  void build(std::uint32_t node, BuildItem* begin, BuildItem* end, const BuildItem* first);
   void test_leaf(const Node& leaf, const jt::Vec3& p, SurfaceProjector::Hit& best) const;
   void test_face(std::uint32_t slot, const jt::Vec3& p, SurfaceProjector::Hit& best) const;
 

@@ -2,12 +2,15 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "metric/msdm2_exp.h"
 
 namespace jt::metric {
 
 namespace {
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+
 // Turns exponents into weights in place. On CPUs with AVX2 the clone does four at a time. AVX2 alone
 // has no FMA, so both clones perform the same IEEE operations and give the same bits whichever runs;
 // an "avx512f" or "fma" clone would contract the polynomial into FMAs and change the last bits from
@@ -73,10 +76,12 @@ void collect_neighbourhood_sources(const MeshGraph& graph, const Vec3* positions
   using Mask = WalkScratch::Mask;
   const int k = num_radii;
   const Mask all = static_cast<Mask>((1u << k) - 1);
-  double r_sq[WalkScratch::kMaxRadii], surely_inside[WalkScratch::kMaxRadii];
+  double r_sq[WalkScratch::kMaxRadii], surely_inside[WalkScratch::kMaxRadii],
+      surely_outside[WalkScratch::kMaxRadii];
   for (int i = 0; i < k; ++i) {
     r_sq[i] = h[i] * h[i];
     surely_inside[i] = r_sq[i] * (1.0 - 1e-6);  // see nested_sphere_walk
+    surely_outside[i] = r_sq[i] * (1.0 + 1e-6);
     out.samples[i].assign(1, {v, v, 0.0});
     out.on_sphere[i].clear();
   }
@@ -91,6 +96,12 @@ void collect_neighbourhood_sources(const MeshGraph& graph, const Vec3* positions
     const Vec3 pp = positions[p];
     const Vec3 from_origin = pp - origin;
     const double c_base = from_origin.dot(from_origin);
+    // Radii whose sphere p is well inside: for those an edge whose far end is well outside crosses
+    // the sphere once, at a t in (1e-16, 1) by far more than the rounding of t (t >= 5e-7·r/|e|
+    // there, and no edge of a mesh is 1e9 radii long), so the quadratic's case analysis is skipped.
+    Mask deep = 0;
+    for (int i = 0; i < k; ++i) deep |= static_cast<Mask>((c_base < surely_inside[i]) << i);
+    deep &= scales;
     const Spoke* begin = graph.begin(p);
     const int degree = static_cast<int>(graph.end(p) - begin);
     // The outward test for every spoke first, without branches, then a loop over the taken ones: a
@@ -108,13 +119,20 @@ void collect_neighbourhood_sources(const MeshGraph& graph, const Vec3* positions
       const std::uint32_t w = begin[j].to;
       const Vec3 edge = positions[w] - pp;
       const double a = edge.dot(edge);
-      const double far_sq = a > 0.0 ? (positions[w] - origin).squaredNorm() : HUGE_VAL;
+      // NaN for a zero-length edge, so that it fails both quick tests below and takes its own case.
+      const double far_sq = a > 0.0 ? (positions[w] - origin).squaredNorm() : kNaN;
       const double b = 2.0 * edge.dot(from_origin);
       Mask entered = 0;
       for (int i = 0; i < k; ++i) {
         if (!(scales >> i & 1)) continue;
         if (far_sq < surely_inside[i]) {
-          entered |= static_cast<Mask>(1u << i);
+          // The radii grow with i, so w is well inside every larger sphere too.
+          entered |= static_cast<Mask>(scales & ~((1u << i) - 1));
+          break;
+        }
+        const double c = c_base - r_sq[i];
+        if (far_sq > surely_outside[i] && (deep >> i & 1)) {
+          push(out.on_sphere[i], p, w, (-b + std::sqrt(b * b - 4.0 * a * c)) / (2.0 * a));
           continue;
         }
         // The crossing of p + t·edge with the sphere, |p + t·edge - o|² = r²; the cases in the
@@ -123,7 +141,6 @@ void collect_neighbourhood_sources(const MeshGraph& graph, const Vec3* positions
           push(sources[i], w, w, 0.0);
           continue;
         }
-        const double c = c_base - r_sq[i];
         const double delta = b * b - 4.0 * a * c;
         double t = delta < 0.0 ? 1.0 : (-b + std::sqrt(delta)) / (2.0 * a);
         if (t < 0.0 || delta < 0.0) {  // the whole edge, kept as "clipped"
