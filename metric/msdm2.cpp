@@ -248,7 +248,8 @@ double msdm2_direction(const Msdm2Mesh& a, const Msdm2Mesh& b, const Msdm2Radii&
                               a_side_moments(src.data(), src.size(), scratch.sources.first_on_sphere[s], v,
                                              scale_constants[s], field, scratch.samples);
                           ld_sum[v] += local_distortion(src.data(), src.size(), v, moments,
-                                                        scale_constants[s], field, scratch.samples);
+                                                        scale_constants[s], field, scratch.samples,
+                                                        /*c1_in_scratch=*/true);
                         }
                       }
                     });

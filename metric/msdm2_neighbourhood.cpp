@@ -201,7 +201,7 @@ ASideMoments a_side_moments(const SampleSource* sources, std::size_t count, std:
 
 double local_distortion(const SampleSource* sources, std::size_t count, std::uint32_t v,
                         const ASideMoments& a, const NeighbourhoodScale& scale, const SampleField& field,
-                        SampleScratch& scratch) {
+                        SampleScratch& scratch, bool c1_in_scratch) {
   reserve(scratch, count);
   double* d1 = scratch.c1.data();  // c₁ - μ₁
   double* c2 = scratch.c2.data();
@@ -214,7 +214,7 @@ double local_distortion(const SampleSource* sources, std::size_t count, std::uin
     const SampleSource& s = sources[j];
     const Vec3& pb = f.pts[s.p].b;
     const Vec3 at_b = pb + s.t * (f.pts[s.w].b - pb);
-    d1[j] = f.c1(s) - a.mu1;
+    d1[j] = (c1_in_scratch ? d1[j] : f.c1(s)) - a.mu1;
     c2[j] = (1 - s.t) * f.at(s.p).b + s.t * f.at(s.w).b;
     e[j] = -(at_b - origin_b).squaredNorm() * scale.inv_two_var;
   }

@@ -87,8 +87,10 @@ ASideMoments a_side_moments(const SampleSource* sources, std::size_t count, std:
                             SampleScratch& scratch);
 // LD = (Lum + Con + 0.5·Str)/2.5 of the neighbourhood of v, from its A-side moments and the B side
 // evaluated here, including the reference implementation's covariance normalised by Σw₁ (not Σw₂).
+// With `c1_in_scratch`, scratch.c1 still holds the C_A values a_side_moments left there for these
+// sources, and they are not interpolated again (same values either way).
 double local_distortion(const SampleSource* sources, std::size_t count, std::uint32_t v,
                         const ASideMoments& a, const NeighbourhoodScale& scale, const SampleField& field,
-                        SampleScratch& scratch);
+                        SampleScratch& scratch, bool c1_in_scratch = false);
 
 }  // namespace jt::metric
