@@ -28,20 +28,19 @@ inline double gaussian_exp(double x) {
   const double shifted = x * kLog2e + kShifter;
   const double k = shifted - kShifter;
   const double r = (x - k * kLn2Hi) - k * kLn2Lo;
-  // Taylor series to r^13: the remainder is below 1e-17 relative for |r| <= 0.347.
-  double p = 1.0 / 6227020800.0;
-  p = p * r + 1.0 / 479001600.0;
-  p = p * r + 1.0 / 39916800.0;
-  p = p * r + 1.0 / 3628800.0;
-  p = p * r + 1.0 / 362880.0;
-  p = p * r + 1.0 / 40320.0;
-  p = p * r + 1.0 / 5040.0;
-  p = p * r + 1.0 / 720.0;
-  p = p * r + 1.0 / 120.0;
-  p = p * r + 1.0 / 24.0;
-  p = p * r + 1.0 / 6.0;
-  p = p * r + 0.5;
-  p = p * r + 1.0;
+  // Degree 10, interpolating exp at the Chebyshev nodes of [-ln2/2, ln2/2] (coefficients computed
+  // in 60-digit arithmetic, then rounded): 3.2e-16 from exp there, against 4e-18 for the degree-13
+  // Taylor series it replaced, which cost three more multiply-adds per weight.
+  double p = 2.7626357241447223e-07;
+  p = p * r + 2.764018079620985e-06;
+  p = p * r + 2.4801504346997686e-05;
+  p = p * r + 0.00019841170270440067;
+  p = p * r + 0.0013888888932488599;
+  p = p * r + 0.008333333385667782;
+  p = p * r + 0.04166666666657314;
+  p = p * r + 0.16666666666554406;
+  p = p * r + 0.5000000000000006;
+  p = p * r + 1.0000000000000067;
   p = p * r + 1.0;
   // Multiply by 2^k by adding k to the exponent field: the low 12 bits of `shifted` are k's.
   std::uint64_t k_bits, p_bits;
