@@ -44,17 +44,50 @@ struct FieldAtScale {
   std::size_t k;
 };
 
-// Σw and the weighted mean Σwc/Σw, summed in sample order.
+// Sums over the samples are kept in four interleaved partial sums (sample j in lane j mod 4), added
+// pairwise at the end: with one running sum every addition waited for the previous one, which made
+// these short loops latency-bound. The order is fixed, so every machine gets the same bits.
+constexpr int kLanes = 4;
+inline double lanes_total(const double (&lane)[kLanes]) { return (lane[0] + lane[1]) + (lane[2] + lane[3]); }
+
+// Σw and the weighted mean Σwc/Σw.
 struct WeightedMean {
   double sum_w, mean;
 };
 WeightedMean weighted_mean(const double* w, const double* c, std::size_t count) {
-  double sw = 0, swc = 0;
-  for (std::size_t j = 0; j < count; ++j) {
-    sw += w[j];
-    swc += w[j] * c[j];
+  double sw[kLanes] = {}, swc[kLanes] = {};
+  std::size_t j = 0;
+  for (; j + kLanes <= count; j += kLanes)
+    for (int l = 0; l < kLanes; ++l) {
+      sw[l] += w[j + l];
+      swc[l] += w[j + l] * c[j + l];
+    }
+  for (; j < count; ++j) {
+    sw[j % kLanes] += w[j];
+    swc[j % kLanes] += w[j] * c[j];
   }
-  return {sw, swc / sw};
+  const double total_w = lanes_total(sw);
+  return {total_w, lanes_total(swc) / total_w};
+}
+
+// Σw(c - μ)².
+double weighted_square_deviation(const double* w, const double* c, double mu, std::size_t count) {
+  double acc[kLanes] = {};
+  std::size_t j = 0;
+  for (; j + kLanes <= count; j += kLanes)
+    for (int l = 0; l < kLanes; ++l) acc[l] += w[j + l] * (c[j + l] - mu) * (c[j + l] - mu);
+  for (; j < count; ++j) acc[j % kLanes] += w[j] * (c[j] - mu) * (c[j] - mu);
+  return lanes_total(acc);
+}
+
+// Σw·d·(c - μ): the covariance's sum, with d the other side's deviations.
+double weighted_co_deviation(const double* w, const double* d, const double* c, double mu, std::size_t count) {
+  double acc[kLanes] = {};
+  std::size_t j = 0;
+  for (; j + kLanes <= count; j += kLanes)
+    for (int l = 0; l < kLanes; ++l) acc[l] += w[j + l] * d[j + l] * (c[j + l] - mu);
+  for (; j < count; ++j) acc[j % kLanes] += w[j] * d[j] * (c[j] - mu);
+  return lanes_total(acc);
 }
 
 void reserve(SampleScratch& scratch, std::size_t count) {
@@ -194,9 +227,7 @@ ASideMoments a_side_moments(const SampleSource* sources, std::size_t count, std:
     e[j] = scale.on_sphere_weight;
   }
   const auto [sw1, mu1] = weighted_mean(e, c1, count);
-  double var1 = 0;
-  for (std::size_t j = 0; j < count; ++j) var1 += e[j] * (c1[j] - mu1) * (c1[j] - mu1);
-  return {sw1, mu1, std::sqrt(var1 / sw1)};
+  return {sw1, mu1, std::sqrt(weighted_square_deviation(e, c1, mu1, count) / sw1)};
 }
 
 double local_distortion(const SampleSource* sources, std::size_t count, std::uint32_t v,
@@ -208,8 +239,7 @@ double local_distortion(const SampleSource* sources, std::size_t count, std::uin
   double* e = scratch.exponent.data();
   const FieldAtScale f(field);
   const Vec3& origin_b = f.pts[v].b;
-  // Exponents first, then the exponentials in a loop of their own (which vectorises), then the sums
-  // in sample order.
+  // Exponents first, then the exponentials in a loop of their own (which vectorises), then the sums.
   for (std::size_t j = 0; j < count; ++j) {
     const SampleSource& s = sources[j];
     const Vec3& pb = f.pts[s.p].b;
@@ -220,13 +250,9 @@ double local_distortion(const SampleSource* sources, std::size_t count, std::uin
   }
   exponentiate(e, count);
   const auto [sw2, mu2] = weighted_mean(e, c2, count);
-  double var2 = 0, cov = 0;
-  for (std::size_t j = 0; j < count; ++j) {
-    var2 += e[j] * (c2[j] - mu2) * (c2[j] - mu2);
-    cov += e[j] * d1[j] * (c2[j] - mu2);
-  }
-  const double sigma2 = std::sqrt(var2 / sw2);
-  cov /= a.sw1;  // the reference's normalisation, kept for agreement
+  const double sigma2 = std::sqrt(weighted_square_deviation(e, c2, mu2, count) / sw2);
+  // Normalised by Σw₁, as the reference does, kept for agreement.
+  const double cov = weighted_co_deviation(e, d1, c2, mu2, count) / a.sw1;
   const double mu1 = a.mu1, sigma1 = a.sigma1;
   const double lum = std::abs(mu1 - mu2) / (std::max(mu1, mu2) + 1);
   const double con = std::abs(sigma1 - sigma2) / (std::max(sigma1, sigma2) + 1);
