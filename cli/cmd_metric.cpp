@@ -22,7 +22,7 @@ struct MetricOptions {
   std::string reference, test, metrics = "msdm2", direction = "symmetric", map_path, shading = "phong";
   int lebedev_points = 50;
   std::size_t samples = 0;
-  bool json = false, list = false, reference_ties = false;
+  bool json = false, list = false;
 };
 
 using jt::metric::MetricInfo;
@@ -83,7 +83,6 @@ int run(const MetricOptions& o) {
   request.appearance.shading = jt::metric::parse_shading(o.shading);
   request.appearance.lebedev_points = o.lebedev_points;
   request.surface_samples = o.samples;
-  request.msdm2_reference_ties = o.reference_ties;
 
   jt::metric::SharedPairWork shared;
   request.shared = &shared;
@@ -161,10 +160,6 @@ jt::cli::RegisterCommand reg{
       app.add_option("--direction", o->direction, "MSDM2 value to print first")
           ->check(CLI::IsMember({"symmetric", "test-to-ref", "ref-to-test"}))
           ->capture_default_str();
-      app.add_flag("--reference-ties", o->reference_ties,
-                   "MSDM2: match vertices to faces with CGAL's AABB tree as the reference implementation "
-                   "does, which reproduces its values to their printed digits (slower; the default is "
-                   "within 0.1% of them)");
       app.add_option("--map", o->map_path,
                      "Write TEST with its per-vertex distortion maps as properties and the first as colours "
                      "(binary PLY)");

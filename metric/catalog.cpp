@@ -149,13 +149,10 @@ MetricScore score_3dwpm2(const Mesh& reference, const Mesh& test, const MetricRe
 }
 
 MetricScore score_msdm2(const Mesh& reference, const Mesh& test, const MetricRequest& request) {
-  Msdm2Options options;
-  options.reference_ties = request.msdm2_reference_ties;
-  Msdm2Result r = msdm2(reference, test, request.want_map, options);
+  Msdm2Result r = msdm2(reference, test, request.want_map);
   MetricScore s;
   s.value = r.symmetric;
   s.details = {{"symmetric", r.symmetric}, {"test_to_ref", r.test_to_ref}, {"ref_to_test", r.ref_to_test}};
-  s.labels = {{"closest_point_ties", options.reference_ties ? "reference" : "nearest-lowest-face"}};
   s.test_map = std::move(r.test_map);
   return s;
 }

@@ -33,11 +33,10 @@ struct SharedPairWork {
 
 // Settings some metrics take; each metric ignores the ones that are not its own.
 struct MetricRequest {
-  bool want_map = false;              // fill MetricScore::test_map when the metric has a per-vertex map
-  AppearanceOptions appearance;       // shading model and Lebedev rule of the appearance metric
-  std::size_t surface_samples = 0;    // Hausdorff/MRMS samples per surface; 0 = tied to the area
-  bool msdm2_reference_ties = false;  // Msdm2Options::reference_ties
-  SharedPairWork* shared = nullptr;   // this pair's shared work, when several metrics score it
+  bool want_map = false;             // fill MetricScore::test_map when the metric has a per-vertex map
+  AppearanceOptions appearance;      // shading model and Lebedev rule of the appearance metric
+  std::size_t surface_samples = 0;   // Hausdorff/MRMS samples per surface; 0 = tied to the area
+  SharedPairWork* shared = nullptr;  // this pair's shared work, when several metrics score it
 };
 
 struct MetricScore {

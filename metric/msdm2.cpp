@@ -80,9 +80,9 @@ Msdm2Mesh::Msdm2Mesh(const Mesh& input, bool build_tree) {
     face_normals = unit_face_normals_or_nan(mesh);
     largest_side = metric::largest_side(mesh);
   };
-  // The closest-point tree is built while the other pieces use the other cores.
+  // The AABB tree is built serially by CGAL: build it while the other pieces use the other cores.
   if (build_tree)
-    tbb::parallel_invoke([&] { bvh(); }, rest);
+    tbb::parallel_invoke([&] { projector(); }, rest);
   else
     rest();
 }
@@ -90,18 +90,6 @@ Msdm2Mesh::Msdm2Mesh(const Mesh& input, bool build_tree) {
 const SurfaceProjector& Msdm2Mesh::projector() const {
   std::call_once(tree_built_, [&] { projector_ = std::make_unique<const SurfaceProjector>(mesh); });
   return *projector_;
-}
-
-const ClosestPointBvh& Msdm2Mesh::bvh() const {
-  std::call_once(bvh_built_, [&] { bvh_ = std::make_unique<const ClosestPointBvh>(mesh); });
-  return *bvh_;
-}
-
-void Msdm2Mesh::build_closest_point_tree(bool reference_ties) const {
-  if (reference_ties)
-    projector();
-  else
-    bvh();
 }
 
 std::vector<double> Msdm2Mesh::to_input_vertices(const std::vector<double>& values) const {
@@ -133,9 +121,9 @@ Msdm2Options checked(Msdm2Options options) {
 
 Msdm2Reference::Msdm2Reference(const Mesh& reference, Msdm2Options options)
     : options_(checked(options)), mesh_(std::make_unique<Msdm2Mesh>(reference, /*build_tree=*/false)) {
-  // Nothing below needs the closest-point tree: it is built on one core meanwhile.
+  // Nothing below needs the AABB tree: CGAL builds it on one core meanwhile.
   tbb::task_group tree;
-  tree.run([&] { mesh_->build_closest_point_tree(options_.reference_ties); });
+  tree.run([&] { mesh_->projector(); });
   const auto radii = msdm2_radii(mesh_->largest_side, options_.scales).curvature;
   const auto fields = curvature_of(*mesh_, radii, std::vector<double>(radii.size(), mesh_->largest_side));
   for (std::size_t i = 0; i < radii.size(); ++i) cache_[radii[i]] = fields[i];
@@ -179,20 +167,19 @@ double finish_direction(std::vector<double>& ld_sum, int scales, std::vector<dou
 
 double msdm2_direction(const Msdm2Mesh& a, const Msdm2Mesh& b, const Msdm2Radii& radii,
                        const std::vector<Field>& curvature_a, const std::vector<Field>& curvature_b,
-                       std::vector<double>* mld, const Msdm2SampleCache* a_side, bool reference_ties) {
+                       std::vector<double>* mld, const Msdm2SampleCache* a_side) {
   const std::size_t n = a.mesh.num_vertices();
   const int scales = static_cast<int>(radii.curvature.size());
   // Projections are done once, not per scale.
   std::vector<PointPair> points(n);
   std::vector<std::uint32_t> face(n);
+  const SurfaceProjector& tree = b.projector();
   tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, 512),
                     [&](const tbb::blocked_range<std::size_t>& r) {
-                      std::uint32_t seed = ClosestPointBvh::kNoSeed;
                       for (std::size_t v = r.begin(); v != r.end(); ++v) {
-                        const auto hit = reference_ties ? b.projector().closest(a.mesh.positions[v])
-                                                        : b.bvh().closest(a.mesh.positions[v], seed);
+                        const auto hit = tree.closest(a.mesh.positions[v]);
                         points[v] = {a.mesh.positions[v], hit.point};
-                        face[v] = seed = hit.face;
+                        face[v] = hit.face;
                       }
                     });
 
@@ -276,7 +263,7 @@ Msdm2Result score(const Msdm2Reference& reference, const Msdm2Mesh& test, bool w
     return none;
   }
   tbb::task_group tree;
-  tree.run([&] { test.build_closest_point_tree(reference.options().reference_ties); });
+  tree.run([&] { test.projector(); });
 
   // test -> ref uses radii from the test mesh's L on both meshes, ref -> test the reference's. The
   // test's fields for both directions come from one walk per vertex (shared when the L agree).
@@ -299,14 +286,12 @@ Msdm2Result score(const Msdm2Reference& reference, const Msdm2Mesh& test, bool w
 
   Msdm2Result result;
   auto test_to_ref = [&] {
-    result.test_to_ref =
-        msdm2_direction(test, ref, test_radii, test_at_test, ref_at_test,
-                        want_maps ? &result.test_map : nullptr, nullptr, reference.options().reference_ties);
+    result.test_to_ref = msdm2_direction(test, ref, test_radii, test_at_test, ref_at_test,
+                                         want_maps ? &result.test_map : nullptr);
   };
   auto ref_to_test = [&] {
-    result.ref_to_test =
-        msdm2_direction(ref, test, ref_radii, ref_at_ref, test_at_ref, want_maps ? &result.ref_map : nullptr,
-                        reference.samples(), reference.options().reference_ties);
+    result.ref_to_test = msdm2_direction(ref, test, ref_radii, ref_at_ref, test_at_ref,
+                                         want_maps ? &result.ref_map : nullptr, reference.samples());
   };
   // The ref -> test direction starts as soon as the tree is there; waiting on the group also lends
   // this thread to the test -> ref direction's chunks meanwhile.

@@ -19,7 +19,6 @@
 #include <vector>
 
 #include "core/mesh.h"
-#include "metric/closest_point_bvh.h"
 #include "metric/mesh_graph.h"
 #include "metric/msdm2_sample_cache.h"
 #include "metric/surface_projector.h"
@@ -32,26 +31,17 @@ struct Msdm2Options {
   // Memory allowed for Msdm2Reference's cache of the ref -> test neighbourhoods (16 bytes per
   // sample; lionstatue, 32k vertices, needs 84 MB). Above it that direction walks per candidate.
   std::size_t sample_cache_bytes = std::size_t(512) << 20;
-  // Match each vertex to its closest face with CGAL's AABB tree, as the reference does, instead of
-  // ClosestPointBvh. Only CGAL's tree returns the reference's choice among equally close faces, which
-  // reproduces its values to their printed digits; the default is about 1.5x faster overall and
-  // within 0.2% of them on the shared pairs.
-  bool reference_ties = false;
 };
 
 // One mesh made ready for MSDM2: unreferenced vertices dropped (the reference crashes on them),
 // split like the reference's loader (split_non_manifold_like_cgal_loader), adjacency, face normals,
-// L (largest bounding-box side) and its closest-point trees.
+// L (largest bounding-box side) and the AABB tree over its faces.
 struct Msdm2Mesh {
-  // With `build_tree` true the constructor also builds bvh(); otherwise each closest-point tree is
-  // built on first use, so that a caller can build it while doing what does not need it.
+  // With `build_tree` false the AABB tree is built on first use of projector(), so that a caller
+  // can build it (serial CGAL work) while doing what does not need it.
   explicit Msdm2Mesh(const jt::Mesh& input, bool build_tree = true);
-  // CGAL's AABB tree over the faces (for reference_ties); thread-safe, built on first use.
+  // The AABB tree over the faces; thread-safe, the first caller builds it when the constructor did not.
   const SurfaceProjector& projector() const;
-  // The faster closest-point tree (built on first use, thread-safe).
-  const ClosestPointBvh& bvh() const;
-  // Builds the structure that Msdm2Options::reference_ties selects.
-  void build_closest_point_tree(bool reference_ties) const;
   // Per-vertex values of `mesh` carried back to the input's vertices; 0 for unreferenced ones.
   std::vector<double> to_input_vertices(const std::vector<double>& values) const;
 
@@ -64,8 +54,6 @@ struct Msdm2Mesh {
  private:
   mutable std::once_flag tree_built_;
   mutable std::unique_ptr<const SurfaceProjector> projector_;
-  mutable std::once_flag bvh_built_;
-  mutable std::unique_ptr<const ClosestPointBvh> bvh_;
 };
 
 // The radii one direction uses, from the mapped mesh's L; computed with the reference's own
@@ -118,11 +106,10 @@ Msdm2Result msdm2(const jt::Mesh& reference, const jt::Mesh& test, bool want_map
 // One direction A -> B with prepared meshes and their curvature fields at A's radii (one per scale,
 // on A and on B). Returns GMD(A -> B); fills `mld` (per vertex of a.mesh, split copies included)
 // when non-null. With `a_side` (built on A at these radii and curvature_a) the neighbourhoods are
-// not walked again; the result is bit-identical. `reference_ties` as in Msdm2Options.
+// not walked again; the result is bit-identical.
 double msdm2_direction(const Msdm2Mesh& a, const Msdm2Mesh& b, const Msdm2Radii& radii,
                        const std::vector<std::shared_ptr<const std::vector<double>>>& curvature_a,
                        const std::vector<std::shared_ptr<const std::vector<double>>>& curvature_b,
-                       std::vector<double>* mld, const Msdm2SampleCache* a_side = nullptr,
-                       bool reference_ties = false);
+                       std::vector<double>* mld, const Msdm2SampleCache* a_side = nullptr);
 
 }  // namespace jt::metric

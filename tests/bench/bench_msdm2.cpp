@@ -40,17 +40,6 @@ void BM_Msdm2LionQp11Cold(benchmark::State& state) {
 }
 BENCHMARK(BM_Msdm2LionQp11Cold)->Unit(benchmark::kMillisecond)->UseRealTime();
 
-// The same with CGAL's AABB tree, which alone reproduces the reference's closest-point ties.
-void BM_Msdm2LionQp11ColdReferenceTies(benchmark::State& state) {
-  const Pair& p = lion_pair();
-  if (!p.ok) return state.SkipWithError("../shared is absent");
-  jt::metric::Msdm2Options options;
-  options.reference_ties = true;
-  for (auto _ : state)
-    benchmark::DoNotOptimize(jt::metric::msdm2(p.reference, p.test, false, options).symmetric);
-}
-BENCHMARK(BM_Msdm2LionQp11ColdReferenceTies)->Unit(benchmark::kMillisecond)->UseRealTime();
-
 void BM_Msdm2LionQp11PreparedReference(benchmark::State& state) {
   const Pair& p = lion_pair();
   if (!p.ok) return state.SkipWithError("../shared is absent");

@@ -1,6 +1,5 @@
 // Every pair of ../shared/reference/msdm2_fmpd_reference.csv against the values of the reference
-// implementation (MEPP2's MSDM2 filter): each direction and the symmetric score within 1% by
-// default, and to the six printed digits with the reference's closest-point ties.
+// implementation (MEPP2's MSDM2 filter): each direction and the symmetric score within 1%.
 #include <algorithm>
 #include <cmath>
 #include <fstream>
@@ -35,16 +34,11 @@ std::vector<Row> read_rows(const std::filesystem::path& csv) {
   return rows;
 }
 
-// Compares every CSV pair through a prepared reference, as the tuner scores candidates: its ref ->
-// test direction uses the cached reference-side neighbourhoods (Msdm2SampleCache). Every value must
-// be within `relative` of the reference's; with `six_digits`, also within one unit of its sixth
-// printed digit (the printed symmetric score is the mean of unrounded values, so it may round the
-// other way). Returns the number of values compared.
-std::size_t compare_every_csv_pair(const jt::metric::Msdm2Options& options, double relative,
-                                   bool six_digits) {
+TEST(Msdm2Reference, EveryCsvPairWithinOnePercent) {
+  JT_REQUIRE_SHARED();
   const auto shared = jt::test::shared_dir();
   const auto rows = read_rows(shared / "reference" / "msdm2_fmpd_reference.csv");
-  EXPECT_GE(rows.size(), 30u);
+  ASSERT_GE(rows.size(), 30u);
   double worst = 0.0;
   std::string worst_what;
   std::size_t compared = 0;
@@ -52,7 +46,9 @@ std::size_t compare_every_csv_pair(const jt::metric::Msdm2Options& options, doub
     SCOPED_TRACE(row.distorted);
     const jt::Mesh ref = jt::load_mesh((shared / "meshes" / row.reference).string()).mesh;
     const jt::Mesh dist = jt::load_mesh((shared / "reference" / row.distorted).string()).mesh;
-    const auto r = jt::metric::msdm2(jt::metric::Msdm2Reference(ref, options), dist);
+    // Through a prepared reference, as the tuner scores candidates: its ref -> test direction uses the
+    // cached reference-side neighbourhoods (Msdm2SampleCache); the one-shot path walks them.
+    const auto r = jt::metric::msdm2(jt::metric::Msdm2Reference(ref), dist);
     const std::pair<const std::string*, double> checks[] = {
         {&row.dist_to_ref, r.test_to_ref}, {&row.ref_to_dist, r.ref_to_test}, {&row.symmetric, r.symmetric}};
     const char* names[] = {"dist_to_ref", "ref_to_dist", "symmetric"};
@@ -64,12 +60,12 @@ std::size_t compare_every_csv_pair(const jt::metric::Msdm2Options& options, doub
       if (*checks[i].first == "NA") continue;
       const double expected = std::stod(*checks[i].first);
       const double rel = std::abs(ours - expected) / expected;
-      EXPECT_LT(rel, relative) << names[i] << ": ours " << ours << ", reference " << expected;
-      if (six_digits) {
-        const double unit = std::pow(10.0, std::floor(std::log10(expected)) - 5);
-        EXPECT_LE(std::abs(ours - expected), unit)
-            << names[i] << ": ours " << ours << ", reference " << expected;
-      }
+      EXPECT_LT(rel, 0.01) << names[i] << ": ours " << ours << ", reference " << expected;
+      // Stricter: the reference's six printed significant digits, to one unit in the last (the
+      // printed symmetric score is the mean of unrounded values, so it may round the other way).
+      const double unit = std::pow(10.0, std::floor(std::log10(expected)) - 5);
+      EXPECT_LE(std::abs(ours - expected), unit)
+          << names[i] << ": ours " << ours << ", reference " << expected;
       ++compared;
       if (rel > worst) {
         worst = rel;
@@ -78,25 +74,9 @@ std::size_t compare_every_csv_pair(const jt::metric::Msdm2Options& options, doub
       }
     }
   }
-  std::cout << "[ msdm2 ] " << (options.reference_ties ? "reference ties: " : "default: ") << compared
-            << " values compared; worst relative difference " << worst << " (" << worst_what << ")\n";
-  return compared;
-}
-
-// The default matching (ClosestPointBvh) differs from the reference only in which of several equally
-// close faces a vertex reads its curvature from: measured worst 0.095% (fandisk qem_50). The issue's
-// bar is 1%; 0.25% catches a change that would be more than a different tie.
-TEST(Msdm2Reference, EveryCsvPairWithinOnePercent) {
-  JT_REQUIRE_SHARED();
-  EXPECT_GT(compare_every_csv_pair({}, 0.0025, false), 60u);
-}
-
-// With the reference's own closest-point ties every value agrees to the six printed digits.
-TEST(Msdm2Reference, EveryCsvPairToSixDigitsWithReferenceTies) {
-  JT_REQUIRE_SHARED();
-  jt::metric::Msdm2Options options;
-  options.reference_ties = true;
-  EXPECT_GT(compare_every_csv_pair(options, 1e-4, true), 60u);
+  EXPECT_GT(compared, 60u);
+  std::cout << "[ msdm2 ] " << compared << " values compared; worst relative difference " << worst << " ("
+            << worst_what << ")\n";
 }
 
 // A pair the CSV does not have, where Draco's 8-bit quantization welds human_woman into vertices at
@@ -110,15 +90,9 @@ TEST(Msdm2Reference, PinchedVerticesOfDracoQp8AgreeWithTheReference) {
   jt::codecs::EncodeOptions options;
   options.qp = 8;
   const jt::Mesh test = jt::codecs::encode(ref, options).decoded;
-  jt::metric::Msdm2Options like_reference;
-  like_reference.reference_ties = true;
-  const auto r = jt::metric::msdm2(jt::metric::Msdm2Reference(ref, like_reference), test);
+  const auto r = jt::metric::msdm2(jt::metric::Msdm2Reference(ref), test);
   EXPECT_NEAR(r.test_to_ref, 0.54575846609752543, 1e-8);
   EXPECT_NEAR(r.ref_to_test, 0.47664004964747647, 1e-8);
-  // The default differs by its closest-point ties only.
-  const auto fast = jt::metric::msdm2(jt::metric::Msdm2Reference(ref), test);
-  EXPECT_NEAR(fast.test_to_ref, 0.54575846609752543, 0.0025 * 0.546);
-  EXPECT_NEAR(fast.ref_to_test, 0.47664004964747647, 0.0025 * 0.477);
 }
 
 // lionstatue's split gives some vertices coincident copies (border vertices of other fans). A vertex
