@@ -37,8 +37,13 @@ struct FieldAtScale {
   explicit FieldAtScale(const SampleField& f)
       : pts(f.points), curv(f.curvature + f.scale), k(static_cast<std::size_t>(f.num_scales)) {}
   const CurvaturePair& at(std::uint32_t u) const { return curv[u * k]; }
-  // C_A at the sample: (1-t)·C_A(p) + t·C_A(w).
+  // C_A and C_B at the sample: (1-t)·C(p) + t·C(w).
   double c1(const SampleSource& s) const { return (1 - s.t) * at(s.p).a + s.t * at(s.w).a; }
+  double c2(const SampleSource& s) const { return (1 - s.t) * at(s.p).b + s.t * at(s.w).b; }
+  // The sample's position on A and its counterpart on B: p + t·(w - p) with each side's points.
+  Vec3 on_a(const SampleSource& s) const { return lerp(pts[s.p].a, pts[s.w].a, s.t); }
+  Vec3 on_b(const SampleSource& s) const { return lerp(pts[s.p].b, pts[s.w].b, s.t); }
+  static Vec3 lerp(const Vec3& p, const Vec3& w, double t) { return p + t * (w - p); }
   const PointPair* pts;
   const CurvaturePair* curv;
   std::size_t k;
@@ -81,7 +86,8 @@ double weighted_square_deviation(const double* w, const double* c, double mu, st
 }
 
 // Σw·d·(c - μ): the covariance's sum, with d the other side's deviations.
-double weighted_co_deviation(const double* w, const double* d, const double* c, double mu, std::size_t count) {
+double weighted_co_deviation(const double* w, const double* d, const double* c, double mu,
+                             std::size_t count) {
   double acc[kLanes] = {};
   std::size_t j = 0;
   for (; j + kLanes <= count; j += kLanes)
@@ -216,10 +222,8 @@ ASideMoments a_side_moments(const SampleSource* sources, std::size_t count, std:
   const FieldAtScale f(field);
   const Vec3& origin = f.pts[v].a;
   for (std::size_t j = 0; j < first_on_sphere; ++j) {
-    const SampleSource& s = sources[j];
-    const Vec3& pa = f.pts[s.p].a;
-    c1[j] = f.c1(s);
-    e[j] = -(pa + s.t * (f.pts[s.w].a - pa) - origin).squaredNorm() * scale.inv_two_var;
+    c1[j] = f.c1(sources[j]);
+    e[j] = -(f.on_a(sources[j]) - origin).squaredNorm() * scale.inv_two_var;
   }
   exponentiate(e, first_on_sphere);
   for (std::size_t j = first_on_sphere; j < count; ++j) {
@@ -242,11 +246,9 @@ double local_distortion(const SampleSource* sources, std::size_t count, std::uin
   // Exponents first, then the exponentials in a loop of their own (which vectorises), then the sums.
   for (std::size_t j = 0; j < count; ++j) {
     const SampleSource& s = sources[j];
-    const Vec3& pb = f.pts[s.p].b;
-    const Vec3 at_b = pb + s.t * (f.pts[s.w].b - pb);
     d1[j] = (c1_in_scratch ? d1[j] : f.c1(s)) - a.mu1;
-    c2[j] = (1 - s.t) * f.at(s.p).b + s.t * f.at(s.w).b;
-    e[j] = -(at_b - origin_b).squaredNorm() * scale.inv_two_var;
+    c2[j] = f.c2(s);
+    e[j] = -(f.on_b(s) - origin_b).squaredNorm() * scale.inv_two_var;
   }
   exponentiate(e, count);
   const auto [sw2, mu2] = weighted_mean(e, c2, count);
