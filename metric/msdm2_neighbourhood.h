@@ -46,11 +46,11 @@ struct NeighbourhoodSources {
   std::vector<SampleSource> on_sphere[WalkScratch::kMaxRadii];  // the walk's staging area
 };
 
-// Gathers the sample sources of vertex v for each radius h[i] (increasing with i), in one walk over A (the
-// walk of nested_sphere_walk): v itself; each vertex reached by an unclipped outward edge, once; and for each
-// clipped edge p -> w the crossing at the t where it meets the sphere. A zero-length edge counts as
-// clipped and samples w; a crossing at t < 1e-16 is moved to t = 0.01, and an edge the clip keeps
-// whole (rounding) gives t = 1.
+// Gathers the sample sources of vertex v for each radius h[i] (increasing with i), in one walk over
+// A (the walk of nested_sphere_walk): v itself; each vertex reached by an unclipped outward edge,
+// once; and for each clipped edge p -> w the crossing at the t where it meets the sphere. A
+// zero-length edge counts as clipped and samples w; a crossing at t < 1e-16 is moved to t = 0.01, and
+// an edge the clip keeps whole (rounding) gives t = 1.
 void collect_neighbourhood_sources(const MeshGraph& graph, const jt::Vec3* positions,
                                    std::size_t num_vertices, std::uint32_t v, const double* h, int num_radii,
                                    WalkScratch& scratch, NeighbourhoodSources& out);
