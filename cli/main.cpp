@@ -15,8 +15,9 @@ std::vector<CommandInfo>& command_registry() {
 
 int main(int argc, char** argv) {
   // The loaders' and metrics' large buffers are reused rather than faulted in again (FMPD reference
-  // side 94 -> 49 ms CPU on igea).
-  jt::keep_freed_memory_in_process();
+  // side 94 -> 49 ms CPU on igea), and first touches fault in 2 MB at a time (a one-off `jodtune
+  // metric` on lionstatue: 13,800 -> ~800 page faults).
+  jt::configure_process_heap();
   CLI::App app{"jodtune: choose Draco quantization and QEM levels of detail from predicted visibility (JOD)"};
   app.require_subcommand(1);
   app.set_version_flag("--version", "jodtune 0.1.0");

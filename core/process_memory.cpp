@@ -1,14 +1,41 @@
 #include "core/process_memory.h"
 
 #include <malloc.h>
+#include <sys/mman.h>
+
+#include <cstdint>
+#include <cstdlib>
 
 namespace jt {
 
-void keep_freed_memory_in_process() {
-  // Large blocks come from the heap rather than from mmap (which unmaps them on free), and the heap
-  // is not trimmed below 512 MB of free space.
-  mallopt(M_MMAP_THRESHOLD, 256 << 20);
+namespace {
+constexpr std::size_t kHugePage = std::size_t(2) << 20;
+constexpr int kMmapThreshold = 256 << 20;
+
+// Grows the heap by `bytes` and gives it straight back: the free space stays at the heap's top (it
+// is below the trim threshold), and later allocations are carved from it, inside the range marked
+// for huge pages. Nothing is touched here, so nothing is committed until it is used.
+void reserve_heap_with_huge_pages(std::size_t bytes) {
+  void* block = std::malloc(bytes);
+  if (!block) return;
+  const auto start = reinterpret_cast<std::uintptr_t>(block);
+  const std::uintptr_t begin = (start + kHugePage - 1) & ~(kHugePage - 1);
+  const std::uintptr_t end = (start + bytes) & ~(kHugePage - 1);
+  // Advice only: where transparent huge pages are off or unsupported, pages stay 4 KB.
+  if (end > begin) madvise(reinterpret_cast<void*>(begin), end - begin, MADV_HUGEPAGE);
+  std::free(block);
+}
+}  // namespace
+
+void configure_process_heap(std::size_t huge_page_bytes) {
+  mallopt(M_MMAP_THRESHOLD, kMmapThreshold);
   mallopt(M_TRIM_THRESHOLD, 512 << 20);
+  // Worker threads would otherwise get arenas of their own, mapped afresh in 4 KB pages; the hot
+  // loops do not allocate, so sharing one arena costs no measurable contention (tuner run unchanged).
+  mallopt(M_ARENA_MAX, 1);
+  // Below the mmap threshold, or the block would be mapped apart from the heap and unmapped on free.
+  if (huge_page_bytes >= kHugePage && huge_page_bytes < std::size_t(kMmapThreshold))
+    reserve_heap_with_huge_pages(huge_page_bytes);
 }
 
 }  // namespace jt

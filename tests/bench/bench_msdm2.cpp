@@ -13,7 +13,7 @@ namespace {
 // As the jodtune executable does: the calls after the first then measure what a tuner, which scores
 // many candidates in one process, gets (the first call in a fresh process also pays for faulting its
 // pages in).
-const bool kMemoryKept = (jt::keep_freed_memory_in_process(), true);
+const bool kHeapConfigured = (jt::configure_process_heap(), true);
 
 struct Pair {
   jt::Mesh reference, test;
