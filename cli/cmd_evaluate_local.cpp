@@ -12,6 +12,7 @@
 #include <sstream>
 #include <stdexcept>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "cli/command_registry.h"
@@ -124,8 +125,9 @@ int run(const EvaluateLocalOptions& o) {
     scales.push_back(s[0] - '0');
   }
 
-  const jt::Mesh reference = jt::load_mesh(o.reference).mesh;
-  const jt::Mesh test = jt::load_mesh(o.test).mesh;
+  auto [loaded_reference, loaded_test] = jt::load_mesh_pair(o.reference, o.test);
+  const jt::Mesh reference = std::move(loaded_reference.mesh);
+  const jt::Mesh test = std::move(loaded_test.mesh);
   const std::vector<double> probabilities = read_probabilities(o.probabilities, test.num_vertices());
   std::vector<bool> positive(probabilities.size());
   std::size_t positives = 0;

@@ -9,6 +9,7 @@
 #include <nlohmann/json.hpp>
 #include <stdexcept>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "cli/command_registry.h"
@@ -38,8 +39,9 @@ int run(const MapOptions& o) {
   if (!(o.curvature_radius > 0.0) || !std::isfinite(o.curvature_radius))
     throw std::invalid_argument("--curvature-radius must be a positive fraction of R");
   const auto start = std::chrono::steady_clock::now();
-  const jt::Mesh reference = jt::load_mesh(o.reference).mesh;
-  const jt::Mesh test = jt::load_mesh(o.test).mesh;
+  auto [loaded_reference, loaded_test] = jt::load_mesh_pair(o.reference, o.test);
+  const jt::Mesh reference = std::move(loaded_reference.mesh);
+  const jt::Mesh test = std::move(loaded_test.mesh);
 
   jt::metric::LocalMapOptions options;
   options.attributes.curvature_radius = o.curvature_radius;

@@ -8,6 +8,7 @@
 #include <sstream>
 #include <stdexcept>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "cli/command_registry.h"
@@ -75,8 +76,9 @@ int run(const MetricOptions& o) {
   if (o.reference.empty() || o.test.empty()) throw std::invalid_argument("metric: REF and TEST are required");
   const std::vector<const MetricInfo*> chosen = jt::metric::parse_metric_list(o.metrics);
   const auto start = std::chrono::steady_clock::now();
-  const jt::Mesh reference = jt::load_mesh(o.reference).mesh;
-  const jt::Mesh test = jt::load_mesh(o.test).mesh;
+  auto [loaded_reference, loaded_test] = jt::load_mesh_pair(o.reference, o.test);
+  const jt::Mesh reference = std::move(loaded_reference.mesh);
+  const jt::Mesh test = std::move(loaded_test.mesh);
 
   jt::metric::MetricRequest request;
   request.want_map = !o.map_path.empty();

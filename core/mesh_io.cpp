@@ -1,6 +1,10 @@
 // load_mesh / save_mesh: pick the format by extension, confirm it by content, parse, clean.
 #include "core/mesh_io.h"
 
+#include <tbb/parallel_invoke.h>
+
+#include <exception>
+
 #include "core/file_bytes.h"
 #include "core/mesh_readers.h"
 #include "core/mesh_writers.h"
@@ -51,6 +55,31 @@ LoadedMesh load_mesh(const std::string& path) {
     return out;
   }
   return parse_mesh(bytes, ext, path);
+}
+
+std::pair<LoadedMesh, LoadedMesh> load_mesh_pair(const std::string& first, const std::string& second) {
+  std::pair<LoadedMesh, LoadedMesh> out;
+  std::exception_ptr first_error, second_error;
+  // Each side keeps its own error, so which one is reported does not depend on which thread
+  // finished first.
+  tbb::parallel_invoke(
+      [&] {
+        try {
+          out.first = load_mesh(first);
+        } catch (...) {
+          first_error = std::current_exception();
+        }
+      },
+      [&] {
+        try {
+          out.second = load_mesh(second);
+        } catch (...) {
+          second_error = std::current_exception();
+        }
+      });
+  if (first_error) std::rethrow_exception(first_error);
+  if (second_error) std::rethrow_exception(second_error);
+  return out;
 }
 
 void save_mesh(const Mesh& mesh, const std::string& path) {

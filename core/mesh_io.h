@@ -4,6 +4,7 @@
 #include <stdexcept>
 #include <string>
 #include <string_view>
+#include <utility>
 
 #include "core/mesh.h"
 
@@ -32,6 +33,9 @@ struct LoadedMesh {
 // Reads any supported file (chosen by extension, confirmed by content), then cleans it.
 // Throws MeshIoError on anything unreadable, malformed or unsupported.
 LoadedMesh load_mesh(const std::string& path);
+// Two files read side by side (a REF/TEST pair). When both fail, the first file's error is the one
+// thrown, as reading them one after the other would report it.
+std::pair<LoadedMesh, LoadedMesh> load_mesh_pair(const std::string& first, const std::string& second);
 // The same on bytes already in memory; `format` is an extension from LoadedMesh::format and `name`
 // labels the messages. (.gltf needs its folder for external buffers: use load_mesh for it.)
 LoadedMesh parse_mesh(std::string_view bytes, const std::string& format, const std::string& name);
