@@ -58,25 +58,19 @@ LoadedMesh load_mesh(const std::string& path) {
 }
 
 std::pair<LoadedMesh, LoadedMesh> load_mesh_pair(const std::string& first, const std::string& second) {
-  std::pair<LoadedMesh, LoadedMesh> out;
-  std::exception_ptr first_error, second_error;
   // Each side keeps its own error, so which one is reported does not depend on which thread
   // finished first.
-  tbb::parallel_invoke(
-      [&] {
-        try {
-          out.first = load_mesh(first);
-        } catch (...) {
-          first_error = std::current_exception();
-        }
-      },
-      [&] {
-        try {
-          out.second = load_mesh(second);
-        } catch (...) {
-          second_error = std::current_exception();
-        }
-      });
+  const auto load_into = [](const std::string& path, LoadedMesh& mesh, std::exception_ptr& error) {
+    try {
+      mesh = load_mesh(path);
+    } catch (...) {
+      error = std::current_exception();
+    }
+  };
+  std::pair<LoadedMesh, LoadedMesh> out;
+  std::exception_ptr first_error, second_error;
+  tbb::parallel_invoke([&] { load_into(first, out.first, first_error); },
+                       [&] { load_into(second, out.second, second_error); });
   if (first_error) std::rethrow_exception(first_error);
   if (second_error) std::rethrow_exception(second_error);
   return out;
