@@ -36,6 +36,8 @@ struct VertexRings {
 // is at fault, fresh copies of all three; if it still cannot be added it is dropped. This is what the
 // loader of the reference MSDM2 implementation (MEPP2) does, and the copies become border vertices
 // that count in MSDM2's mean, so reproducing it keeps non-manifold inputs (lionstatue.obj) exact.
+// The all-three fallback is that of MEPP2's current loader (mesh_from_vector_representation); an older
+// version of its reader dropped such faces instead, which moves MSDM2 on Draco qp6 output by up to 0.3%.
 //
 // The result has only positions and faces: the original vertices keep their indices, copies are
 // appended, and surviving faces keep their relative order. On a manifold mesh it returns the same

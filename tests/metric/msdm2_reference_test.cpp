@@ -83,7 +83,9 @@ TEST(Msdm2Reference, EveryCsvPairWithinOnePercent) {
 // which a closed umbrella and open fans meet (53 non-manifold vertices). The reference's walks see
 // only the umbrella their halfedge cycle covers; with every neighbour seen instead, MSDM2 was off by
 // 9e-4. The expected values were measured with the reference implementation (MEPP2's filter, built
-// from its sources) on this mesh written out as OBJ, printed to 17 digits.
+// from its sources) on this mesh written out as OBJ, printed to 17 digits. Three of its faces can
+// be added only with fresh copies of all three corners (MEPP2's current loader); dropping them, as an
+// older version of that loader did, gives 0.545275 and 0.476544 instead.
 TEST(Msdm2Reference, PinchedVerticesOfDracoQp8AgreeWithTheReference) {
   JT_REQUIRE_SHARED();
   const jt::Mesh ref = jt::load_mesh((jt::test::shared_dir() / "meshes" / "human_woman.obj").string()).mesh;
