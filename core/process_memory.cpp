@@ -3,6 +3,7 @@
 #include <malloc.h>
 #include <sys/mman.h>
 
+#include <cstddef>
 #include <cstdint>
 #include <cstdlib>
 
@@ -11,6 +12,9 @@ namespace jt {
 namespace {
 constexpr std::size_t kHugePage = std::size_t(2) << 20;
 constexpr int kMmapThreshold = 256 << 20;
+constexpr std::size_t kHugePageHeap = std::size_t(192) << 20;
+// Below the mmap threshold, or the block would be mapped apart from the heap and unmapped on free.
+static_assert(kHugePageHeap >= kHugePage && kHugePageHeap < std::size_t(kMmapThreshold));
 
 // Grows the heap by `bytes` and gives it straight back: the free space stays at the heap's top (it
 // is below the trim threshold), and later allocations are carved from it, inside the range marked
@@ -27,15 +31,13 @@ void reserve_heap_with_huge_pages(std::size_t bytes) {
 }
 }  // namespace
 
-void configure_process_heap(std::size_t huge_page_bytes) {
+void configure_process_heap() {
   mallopt(M_MMAP_THRESHOLD, kMmapThreshold);
   mallopt(M_TRIM_THRESHOLD, 512 << 20);
   // Worker threads would otherwise get arenas of their own, mapped afresh in 4 KB pages; the hot
   // loops do not allocate, so sharing one arena costs no measurable contention (tuner run unchanged).
   mallopt(M_ARENA_MAX, 1);
-  // Below the mmap threshold, or the block would be mapped apart from the heap and unmapped on free.
-  if (huge_page_bytes >= kHugePage && huge_page_bytes < std::size_t(kMmapThreshold))
-    reserve_heap_with_huge_pages(huge_page_bytes);
+  reserve_heap_with_huge_pages(kHugePageHeap);
 }
 
 }  // namespace jt

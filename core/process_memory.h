@@ -1,8 +1,6 @@
 // Process-wide allocator settings for programs that do a lot of large, short-lived allocations.
 #pragma once
 
-#include <cstddef>
-
 namespace jt {
 
 // Sets up the process's heap so that large buffers cost few page faults. First writes to fresh 4 KB
@@ -10,10 +8,10 @@ namespace jt {
 // on lionstatue touched ~13,800 of them). So:
 //  - freed memory stays in the process, and large blocks come from the heap rather than from mmap
 //    (which unmaps them on free), so later buffers reuse pages already faulted in;
-//  - every thread allocates from the one main heap, whose first `huge_page_bytes` are marked for
-//    transparent huge pages (one fault per 2 MB; a no-op where the kernel has them disabled).
+//  - every thread allocates from the one main heap, whose first 192 MB are marked for transparent
+//    huge pages (one fault per 2 MB; a no-op where the kernel has them disabled).
 // For executables (the CLI, the benchmarks), not for a library to call behind its host's back; call
 // it first thing in main, before any thread allocates.
-void configure_process_heap(std::size_t huge_page_bytes = std::size_t(192) << 20);
+void configure_process_heap();
 
 }  // namespace jt
