@@ -23,9 +23,10 @@ std::unique_ptr<draco::Mesh> to_draco_mesh(const Mesh& mesh);
 Mesh from_draco_mesh(const draco::Mesh& dm, const std::string& name = "draco mesh");
 
 // Decodes a Draco mesh bitstream. Draco's decoder trusts some counts inside the stream (a 258-byte
-// file found by fuzzing makes it loop ~2^31 times), so decoding runs on a worker thread and gives up
-// after 2 s + 0.5 s per MB of input with a MeshIoError; the abandoned worker finishes on its own.
-// Well-formed streams decode far faster than the limit. Throws MeshIoError labelled with `name`.
+// file found by fuzzing makes it allocate 256 MB and loop ~2^31 times), so decoding runs in a forked
+// child that sends the mesh back through a pipe and is killed after 2 s + 0.5 s per MB of input
+// (MeshIoError); a crash inside Draco also ends only the child. Well-formed streams decode far
+// faster than the limit. Throws MeshIoError labelled with `name`.
 std::unique_ptr<draco::Mesh> decode_draco_mesh(std::string_view bytes, const std::string& name);
 
 }  // namespace jt
