@@ -5,10 +5,10 @@
 #include <cerrno>
 #include <cstring>
 #include <fstream>
-#include <sstream>
 
 #include "core/draco_convert.h"
 #include "core/draco_mesh_wire.h"
+#include "core/file_bytes.h"
 #include "core/mesh_io.h"
 #include "core/mesh_writers.h"
 #include "core/primitives.h"
@@ -26,13 +26,6 @@ int threads_of_this_process() {
 
 // True when this process has no child left, not even an unreaped (zombie) one.
 bool no_child_processes() { return waitpid(-1, nullptr, WNOHANG) < 0 && errno == ECHILD; }
-
-std::string file_bytes(const std::filesystem::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
 
 TEST(DracoDecode, ValidStreamDecodesAndLeavesNoChild) {
   const jt::Mesh sphere = jt::make_icosphere(1.0, 2);
@@ -61,8 +54,8 @@ TEST(DracoDecode, RejectedStreamGivesDracosReason) {
 // Before, the decoding thread was abandoned at the limit and kept its memory and CPU; one process
 // reading several such files (batch, fuzzing) piled them up until it ran out of memory.
 TEST(DracoDecode, StreamThatWouldRunForSecondsIsCutOffAndLeavesNoWorkBehind) {
-  const std::string bytes = file_bytes(std::filesystem::path(JODTUNE_SOURCE_DIR) / "tests" / "fuzz" /
-                                       "regressions" / "drc-slow-texcoord-orientations.drc");
+  const std::string bytes = jt::read_file_bytes(std::string(JODTUNE_SOURCE_DIR) +
+                                                "/tests/fuzz/regressions/drc-slow-texcoord-orientations.drc");
   ASSERT_FALSE(bytes.empty());
   const int threads_before = threads_of_this_process();
   try {
