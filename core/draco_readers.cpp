@@ -13,7 +13,6 @@
 #include <chrono>
 #include <cstring>
 #include <memory>
-#include <vector>
 
 #include "core/draco_convert.h"
 #include "core/draco_mesh_wire.h"
@@ -66,17 +65,23 @@ bool write_all(int fd, std::string_view bytes) {
 }
 
 // The child's whole output, into the reply file: 'M' and the decoded mesh, or 'E' and Draco's reason.
+// The tag is written on its own so that the mesh's bytes are not copied once more behind it.
 [[noreturn]] void decode_in_child_and_exit(std::string_view bytes, int reply_fd) {
-  std::string reply;
+  char tag = 'E';
+  std::string body;
   try {
     std::unique_ptr<draco::Mesh> mesh;
-    const std::string error = draco_decode(bytes, mesh);
-    reply = error.empty() ? "M" + draco_mesh_to_wire(*mesh) : "E" + error;
+    body = draco_decode(bytes, mesh);
+    if (body.empty()) {
+      body = draco_mesh_to_wire(*mesh);
+      tag = 'M';
+    }
   } catch (const std::exception& e) {
-    reply = std::string("E") + e.what();
+    tag = 'E';
+    body = e.what();
   }
   // _exit: the parent's atexit handlers and buffered streams are not the child's to run.
-  _exit(write_all(reply_fd, reply) ? 0 : 1);
+  _exit(write_all(reply_fd, std::string_view(&tag, 1)) && write_all(reply_fd, body) ? 0 : 1);
 }
 
 // Waits until `fd` is readable or `limit` has passed; false on time-out.
