@@ -37,3 +37,20 @@ if(JODTUNE_BUILD_BENCH)
     add_subdirectory(bench)
   endif()
 endif()
+
+# The glTF checks written in JavaScript (tests/web/*.mjs, node's own test runner, tools/web): the
+# Khronos validator and three.js renders in headless Chromium. tests/web has no .cpp, so the loop
+# above makes no GoogleTest program of it. Without node the test is still there, and fails.
+find_program(NODE node)
+if(NODE)
+  add_test(NAME web_shared_assets
+    COMMAND ${NODE} --test ${CMAKE_CURRENT_SOURCE_DIR}/web/shared_assets.test.mjs
+    WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+  set_tests_properties(web_shared_assets PROPERTIES
+    TIMEOUT 600
+    ENVIRONMENT "JODTUNE_BINARY=$<TARGET_FILE:jodtune>")
+else()
+  add_test(NAME web_shared_assets
+    COMMAND ${CMAKE_COMMAND} -E echo "web_shared_assets: node not found; run tools/web/install.sh")
+  set_tests_properties(web_shared_assets PROPERTIES FAIL_REGULAR_EXPRESSION "node not found")
+endif()
