@@ -143,6 +143,31 @@ TEST(SimplifyPrimitive, LevelsAreMadeOfWholeInputVertices) {
   }
 }
 
+TEST(SimplifyPrimitive, SlidingSeamsStillCopyWholeVertices) {
+  // Unlocked, a seam vertex may slide along its seam into a neighbour: the corners on each side take
+  // that neighbour's wedge on the same side, so the output is still made of input vertices.
+  const PrimitiveGeometry g = jt::test::seamed_sphere();
+  jt::lod::SimplifyOptions options;
+  options.lock_seams = false;
+  const auto levels = jt::lod::simplify_primitive_chain(g, {0.2}, options);
+  ASSERT_EQ(levels.size(), 1u);
+  const PrimitiveGeometry& out = levels[0].geometry;
+  EXPECT_LT(out.num_triangles(), g.num_triangles() / 4);
+  std::vector<std::vector<float>> input;
+  for (std::size_t v = 0; v < g.num_vertices(); ++v) input.push_back(vertex_values(g, v));
+  for (std::size_t v = 0; v < out.num_vertices(); ++v) {
+    const std::vector<float> values = vertex_values(out, v);
+    EXPECT_TRUE(
+        std::any_of(input.begin(), input.end(), [&](const auto& in) { return same_bits(in, values); }));
+  }
+  // Fewer seam vertices survive than when they are locked: the option did reach the engine.
+  std::size_t seams_locked = 0, seams_sliding = 0;
+  for (const auto& [p, w] : wedges_by_position(jt::lod::simplify_primitive_chain(g, {0.2})[0].geometry))
+    seams_locked += w.size() > 1;
+  for (const auto& [p, w] : wedges_by_position(out)) seams_sliding += w.size() > 1;
+  EXPECT_LT(seams_sliding, seams_locked);
+}
+
 TEST(SimplifyPrimitive, UnindexedCopiesOfOneVertexAreOneWedge) {
   // Some exporters give every triangle corner its own glTF vertex; equal ones must not read as seams,
   // or nothing could collapse.
