@@ -1,0 +1,411 @@
+// Writers of small glTF 2.0 test assets (Khronos glTF 2.0 specification: accessors 3.6, buffers and
+// bufferViews 3.6.1, GLB 4.4, skins 3.7.3, morph targets 3.7.2.2, animations 3.11; KHR_texture_transform
+// extension specification). The aim is files the Khronos glTF validator reports 0 errors on: every
+// accessor fits its bufferView, POSITION (and morph-target POSITION) accessors carry exact min/max,
+// normals and quaternions are unit length, skin weights sum to 1, and each vertex attribute has its
+// own bufferView so none needs a byteStride.
+#include "support/gltf_test_assets.h"
+
+#include <cmath>
+#include <limits>
+#include <nlohmann/json.hpp>
+#include <stdexcept>
+
+#include "core/file_bytes.h"
+#include "support/png_writer.h"
+
+namespace jt::test {
+namespace {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+constexpr int kFloat = 5126, kUnsignedShort = 5123, kUnsignedByte = 5121;
+constexpr int kArrayBuffer = 34962, kElementArrayBuffer = 34963;
+
+// One glTF document and its single binary buffer, filled as the asset is described.
+class Builder {
+ public:
+  Builder() { doc_["asset"] = {{"version", "2.0"}, {"generator", "jodtune test assets"}}; }
+  json& doc() { return doc_; }
+
+  // Appends `n` bytes as a new bufferView; `target` 0 leaves it out (images, animation and skin data
+  // are not GPU vertex or index buffers).
+  int view(const void* data, std::size_t n, int target) {
+    while (bin_.size() % 4)
+      bin_ += '\0';  // accessors need offsets that are multiples of their component size
+    json v = {{"buffer", 0}, {"byteOffset", bin_.size()}, {"byteLength", n}};
+    if (target) v["target"] = target;
+    bin_.append(static_cast<const char*>(data), n);
+    return push("bufferViews", std::move(v));
+  }
+
+  // A float accessor of `components`-wide elements. With `bounds`, min and max are the float values
+  // themselves, so they equal what a validator computes from the data exactly.
+  int floats(const std::vector<float>& v, int components, const char* type, int target, bool bounds) {
+    const std::size_t count = v.size() / static_cast<std::size_t>(components);
+    json a = {{"bufferView", view(v.data(), v.size() * sizeof(float), target)},
+              {"componentType", kFloat},
+              {"count", count},
+              {"type", type}};
+    if (bounds) {
+      json lo = json::array(), hi = json::array();
+      for (int c = 0; c < components; ++c) {
+        float mn = std::numeric_limits<float>::infinity(), mx = -mn;
+        for (std::size_t i = 0; i < count; ++i) {
+          mn = std::min(mn, v[i * components + c]);
+          mx = std::max(mx, v[i * components + c]);
+        }
+        lo.push_back(static_cast<double>(mn));
+        hi.push_back(static_cast<double>(mx));
+      }
+      a["min"] = lo;
+      a["max"] = hi;
+    }
+    return push("accessors", std::move(a));
+  }
+
+  int indices(const std::vector<std::uint16_t>& v) {
+    return push("accessors", {{"bufferView", view(v.data(), v.size() * 2, kElementArrayBuffer)},
+                              {"componentType", kUnsignedShort},
+                              {"count", v.size()},
+                              {"type", "SCALAR"}});
+  }
+
+  int joints(const std::vector<std::uint8_t>& v) {
+    return push("accessors", {{"bufferView", view(v.data(), v.size(), kArrayBuffer)},
+                              {"componentType", kUnsignedByte},
+                              {"count", v.size() / 4},
+                              {"type", "VEC4"}});
+  }
+
+  int push(const char* key, json value) {
+    json& array = doc_[key];
+    if (array.is_null()) array = json::array();
+    array.push_back(std::move(value));
+    return static_cast<int>(array.size() - 1);
+  }
+
+  // The buffer padded to 4 bytes: what a GLB BIN chunk holds and buffers[0].byteLength says.
+  const std::string& finished_bin() {
+    while (bin_.size() % 4) bin_ += '\0';
+    return bin_;
+  }
+
+ private:
+  json doc_;
+  std::string bin_;
+};
+
+void put_le32(std::string& s, std::uint32_t v) {
+  for (int shift = 0; shift < 32; shift += 8) s += static_cast<char>((v >> shift) & 0xFF);
+}
+
+// GLB (glTF 2.0 section 4.4): 12-byte header, JSON chunk padded with spaces, BIN chunk padded
+// with zeros; the buffer without a uri is the BIN chunk.
+GltfAsset write_glb(Builder& b, const fs::path& path) {
+  const std::string& bin = b.finished_bin();
+  b.doc()["buffers"] = json::array({{{"byteLength", bin.size()}}});
+  std::string text = b.doc().dump();
+  while (text.size() % 4) text += ' ';
+  std::string out = "glTF";
+  put_le32(out, 2);
+  put_le32(out, static_cast<std::uint32_t>(12 + 8 + text.size() + 8 + bin.size()));
+  put_le32(out, static_cast<std::uint32_t>(text.size()));
+  out += "JSON";
+  out += text;
+  put_le32(out, static_cast<std::uint32_t>(bin.size()));
+  out += std::string("BIN\0", 4);
+  out += bin;
+  jt::write_file_atomically(path.string(), out);
+  return {path, {path}};
+}
+
+struct GridData {
+  std::vector<float> positions, normals, texcoords;
+  std::vector<std::uint16_t> indices;
+};
+
+// A grid of nx x ny cells of size `cell`, see the header for its layout.
+GridData make_grid(int nx, int ny, float cell) {
+  if (nx < 1 || ny < 1 || (nx + 1) * (ny + 1) > 65535)
+    throw std::invalid_argument("grid size must be at least 1 and fit uint16 indices");
+  GridData g;
+  const float width = nx * cell, height = ny * cell;
+  for (int j = 0; j <= ny; ++j)
+    for (int i = 0; i <= nx; ++i) {
+      const float x = i * cell, y = j * cell;
+      g.positions.insert(g.positions.end(), {x, y, 0.0f});
+      g.normals.insert(g.normals.end(), {0.0f, 0.0f, 1.0f});
+      g.texcoords.insert(g.texcoords.end(), {x / width, 1.0f - y / height});
+    }
+  const auto at = [nx](int i, int j) { return static_cast<std::uint16_t>(j * (nx + 1) + i); };
+  for (int j = 0; j < ny; ++j)
+    for (int i = 0; i < nx; ++i)
+      g.indices.insert(g.indices.end(),
+                       {at(i, j), at(i + 1, j), at(i + 1, j + 1), at(i, j), at(i + 1, j + 1), at(i, j + 1)});
+  return g;
+}
+
+// A primitive of `g` (POSITION, NORMAL, optionally TEXCOORD_0, indices).
+json grid_primitive(Builder& b, const GridData& g, bool texcoords) {
+  json attributes = {{"POSITION", b.floats(g.positions, 3, "VEC3", kArrayBuffer, true)},
+                     {"NORMAL", b.floats(g.normals, 3, "VEC3", kArrayBuffer, false)}};
+  if (texcoords) attributes["TEXCOORD_0"] = b.floats(g.texcoords, 2, "VEC2", kArrayBuffer, false);
+  return {{"attributes", attributes}, {"indices", b.indices(g.indices)}, {"mode", 4}};
+}
+
+enum class ImageStorage { kBufferView, kUri, kDataUri };
+
+// The checker texture and a material sampling it; returns the material's baseColorTexture object
+// so callers can add extensions to it.
+json& add_checker_material(Builder& b, ImageStorage storage, const std::string& uri) {
+  const std::string png = checker_png();
+  json image = {{"name", "checker"}, {"mimeType", "image/png"}};
+  if (storage == ImageStorage::kBufferView)
+    image["bufferView"] = b.view(png.data(), png.size(), 0);
+  else if (storage == ImageStorage::kUri)
+    image["uri"] = uri;
+  else
+    image["uri"] = "data:image/png;base64," + base64(png);
+  const int source = b.push("images", image);
+  // Linear filtering with mipmaps and repeat wrapping: the defaults a renderer would pick anyway,
+  // spelled out so sampler handling is exercised.
+  const int sampler =
+      b.push("samplers", {{"magFilter", 9729}, {"minFilter", 9987}, {"wrapS", 10497}, {"wrapT", 10497}});
+  const int texture = b.push("textures", {{"sampler", sampler}, {"source", source}});
+  const int material = b.push("materials", {{"name", "checker"},
+                                            {"pbrMetallicRoughness",
+                                             {{"baseColorTexture", {{"index", texture}, {"texCoord", 0}}},
+                                              {"metallicFactor", 0.0},
+                                              {"roughnessFactor", 1.0}}}});
+  return b.doc()["materials"][material]["pbrMetallicRoughness"]["baseColorTexture"];
+}
+
+// textured_grid's document without its buffer: shared by the .glb, external and data-URI variants.
+void describe_textured_grid(Builder& b, int n, ImageStorage storage, const std::string& image_uri) {
+  if (n < 1 || n > 254) throw std::invalid_argument("textured_grid: n must be in [1, 254]");
+  add_checker_material(b, storage, image_uri);
+  const GridData g = make_grid(n, n, 1.0f / n);
+  json primitive = grid_primitive(b, g, true);
+  primitive["material"] = 0;
+  b.push("meshes", {{"name", "grid"}, {"primitives", {primitive}}});
+  b.push("nodes", {{"name", "grid"}, {"mesh", 0}});
+  b.doc()["scenes"] = json::array({{{"name", "scene"}, {"nodes", {0}}}});
+  b.doc()["scene"] = 0;
+}
+
+// Unit cube centred on the origin, four vertices per face so each face has its own normal.
+GridData make_box() {
+  GridData box;
+  // For each face: normal, then two in-plane axes whose cross product is the normal, so the
+  // corners below wind counter-clockwise seen from outside.
+  const float faces[6][9] = {{1, 0, 0, 0, 1, 0, 0, 0, 1}, {-1, 0, 0, 0, 0, 1, 0, 1, 0},
+                             {0, 1, 0, 0, 0, 1, 1, 0, 0}, {0, -1, 0, 1, 0, 0, 0, 0, 1},
+                             {0, 0, 1, 1, 0, 0, 0, 1, 0}, {0, 0, -1, 0, 1, 0, 1, 0, 0}};
+  const float corners[4][2] = {{-1, -1}, {1, -1}, {1, 1}, {-1, 1}};
+  for (int f = 0; f < 6; ++f) {
+    const float* n = faces[f];
+    const float* u = faces[f] + 3;
+    const float* v = faces[f] + 6;
+    const auto base = static_cast<std::uint16_t>(box.positions.size() / 3);
+    for (const auto& c : corners) {
+      for (int k = 0; k < 3; ++k) box.positions.push_back(0.5f * (n[k] + c[0] * u[k] + c[1] * v[k]));
+      box.normals.insert(box.normals.end(), n, n + 3);
+    }
+    box.indices.insert(box.indices.end(),
+                       {base, static_cast<std::uint16_t>(base + 1), static_cast<std::uint16_t>(base + 2),
+                        base, static_cast<std::uint16_t>(base + 2), static_cast<std::uint16_t>(base + 3)});
+  }
+  return box;
+}
+
+}  // namespace
+
+std::string checker_png() { return encode_png(64, 64, 3, checkerboard_rgb(64, 64, 8, kCheckerA, kCheckerB)); }
+
+std::string base64(const std::string& bytes) {
+  static constexpr char kAlphabet[] = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
+  std::string out;
+  out.reserve((bytes.size() + 2) / 3 * 4);
+  for (std::size_t i = 0; i < bytes.size(); i += 3) {
+    const std::size_t n = std::min<std::size_t>(3, bytes.size() - i);
+    std::uint32_t v = 0;
+    for (std::size_t k = 0; k < 3; ++k) v = v << 8 | (k < n ? static_cast<unsigned char>(bytes[i + k]) : 0u);
+    for (std::size_t k = 0; k < 4; ++k) out += k <= n ? kAlphabet[(v >> (18 - 6 * k)) & 0x3F] : '=';
+  }
+  return out;
+}
+
+GltfAsset textured_grid(const fs::path& dir, int n) {
+  Builder b;
+  describe_textured_grid(b, n, ImageStorage::kBufferView, "");
+  return write_glb(b, dir / "textured_grid.glb");
+}
+
+GltfAsset textured_quad(const fs::path& dir) {
+  Builder b;
+  describe_textured_grid(b, 1, ImageStorage::kBufferView, "");
+  return write_glb(b, dir / "textured_quad.glb");
+}
+
+GltfAsset two_mesh_scene(const fs::path& dir) {
+  Builder b;
+  json& doc = b.doc();
+  doc["asset"]["extras"] = {{"test_asset", "two_mesh_scene"}};
+  doc["extensionsUsed"] = {"EXT_jodtune_test_unknown"};
+  json tagged = {{"name", "tagged"}, {"pbrMetallicRoughness", {{"baseColorFactor", {0.8, 0.6, 0.2, 1.0}}}}};
+  tagged["extensions"]["EXT_jodtune_test_unknown"] = {
+      {"note", "a vendor extension no reader knows; readers must keep or ignore it"}};
+  b.push("materials", tagged);
+  b.push("materials",
+         {{"name", "plain"}, {"pbrMetallicRoughness", {{"baseColorFactor", {0.3, 0.3, 0.3, 1.0}}}}});
+
+  json grid = grid_primitive(b, make_grid(4, 4, 0.25f), false);
+  grid["material"] = 0;
+  b.push("meshes", {{"name", "grid"}, {"primitives", {grid}}});
+  json box = grid_primitive(b, make_box(), false);
+  box["material"] = 1;
+  b.push("meshes", {{"name", "box"}, {"primitives", {box}}});
+
+  b.push("cameras",
+         {{"name", "camera"},
+          {"type", "perspective"},
+          {"perspective", {{"yfov", 0.8}, {"aspectRatio", 1.5}, {"znear", 0.1}, {"zfar", 100.0}}}});
+  const double half = 15.0 * M_PI / 180.0;  // half of the 30-degree turn
+  b.push("nodes", {{"name", "root"},
+                   {"children", {1, 2}},
+                   {"translation", {1.0, 2.0, 3.0}},
+                   {"rotation", {0.0, std::sin(half), 0.0, std::cos(half)}},
+                   {"scale", {2.0, 2.0, 2.0}},
+                   {"extras", {{"role", "root"}, {"index", 7}}}});
+  b.push("nodes", {{"name", "grid_node"},
+                   {"mesh", 0},
+                   {"matrix", {0.5, 0, 0, 0, 0, 0.5, 0, 0, 0, 0, 0.5, 0, 0, 0, -1, 1}}});
+  b.push("nodes", {{"name", "box_node"}, {"mesh", 1}, {"translation", {2.0, 0.0, 0.0}}});
+  b.push("nodes", {{"name", "camera_node"}, {"camera", 0}, {"translation", {0.0, 0.0, 5.0}}});
+  doc["scenes"] = json::array({{{"name", "scene"}, {"nodes", {0, 3}}}});
+  doc["scene"] = 0;
+  return write_glb(b, dir / "two_mesh_scene.glb");
+}
+
+GltfAsset skinned_strip(const fs::path& dir) {
+  Builder b;
+  const GridData g = make_grid(2, 8, 0.25f);
+  // Weights: a vertex at height y lies between the joints at floor(y) and ceil(y); y is a multiple
+  // of 0.25, so the weights are exact binary fractions and each row sums to exactly 1.
+  std::vector<std::uint8_t> joints;
+  std::vector<float> weights;
+  for (std::size_t v = 0; v < g.positions.size() / 3; ++v) {
+    const float y = g.positions[3 * v + 1];
+    const int lower = std::min(static_cast<int>(std::floor(y)), 1);
+    const float t = y - static_cast<float>(lower);  // in [0, 1]
+    std::uint8_t slot_joint[4] = {0, 0, 0, 0};
+    float slot_weight[4] = {0, 0, 0, 0};
+    int used = 0;
+    // Zero-weight slots keep joint 0: a validator warns about a non-zero joint with weight 0.
+    if (1.0f - t > 0.0f) {
+      slot_joint[used] = static_cast<std::uint8_t>(lower);
+      slot_weight[used++] = 1.0f - t;
+    }
+    if (t > 0.0f) {
+      slot_joint[used] = static_cast<std::uint8_t>(lower + 1);
+      slot_weight[used++] = t;
+    }
+    joints.insert(joints.end(), slot_joint, slot_joint + 4);
+    weights.insert(weights.end(), slot_weight, slot_weight + 4);
+  }
+  json primitive = grid_primitive(b, g, false);
+  primitive["attributes"]["JOINTS_0"] = b.joints(joints);
+  primitive["attributes"]["WEIGHTS_0"] = b.floats(weights, 4, "VEC4", kArrayBuffer, false);
+  b.push("meshes", {{"name", "strip"}, {"primitives", {primitive}}});
+
+  // Inverse bind matrices (column-major): joint k sits at (0, k, 0) in the bind pose.
+  std::vector<float> ibm;
+  for (int k = 0; k < 3; ++k)
+    ibm.insert(ibm.end(), {1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, -static_cast<float>(k), 0, 1});
+  const int ibm_accessor = b.floats(ibm, 16, "MAT4", 0, false);
+  b.push("skins",
+         {{"name", "skin"}, {"joints", {1, 2, 3}}, {"inverseBindMatrices", ibm_accessor}, {"skeleton", 1}});
+
+  // The skinned mesh node is a root without its own transform: glTF ignores a skinned node's
+  // transform, and validators warn when one is there.
+  b.push("nodes", {{"name", "strip"}, {"mesh", 0}, {"skin", 0}});
+  b.push("nodes", {{"name", "joint0"}, {"children", {2}}});
+  b.push("nodes", {{"name", "joint1"}, {"translation", {0.0, 1.0, 0.0}}, {"children", {3}}});
+  b.push("nodes", {{"name", "joint2"}, {"translation", {0.0, 1.0, 0.0}}});
+
+  const std::vector<float> times = {0.0f, 0.5f, 1.0f};
+  const float s = static_cast<float>(std::sin(M_PI / 8)), c = static_cast<float>(std::cos(M_PI / 8));
+  const std::vector<float> rotations = {0, 0, 0, 1, 0, 0, s, c, 0, 0, 0, 1};
+  // Animation inputs must declare min and max; they bound the clip's duration.
+  const int input = b.floats(times, 1, "SCALAR", 0, true);
+  const int output = b.floats(rotations, 4, "VEC4", 0, false);
+  b.push("animations", {{"name", "bend"},
+                        {"samplers", {{{"input", input}, {"output", output}, {"interpolation", "LINEAR"}}}},
+                        {"channels", {{{"sampler", 0}, {"target", {{"node", 2}, {"path", "rotation"}}}}}}});
+  b.doc()["scenes"] = json::array({{{"name", "scene"}, {"nodes", {0, 1}}}});
+  b.doc()["scene"] = 0;
+  return write_glb(b, dir / "skinned_strip.glb");
+}
+
+GltfAsset morph_primitive(const fs::path& dir) {
+  Builder b;
+  const int n = 4;
+  const GridData g = make_grid(n, n, 1.0f / n);
+  std::vector<float> displacement;
+  for (int j = 0; j <= n; ++j)
+    for (int i = 0; i <= n; ++i) {
+      const bool interior = i > 0 && i < n && j > 0 && j < n;
+      displacement.insert(displacement.end(), {0.0f, 0.0f, interior ? 0.25f : 0.0f});
+    }
+  json primitive = grid_primitive(b, g, false);
+  // Morph-target POSITION accessors need min/max like the base POSITION.
+  primitive["targets"] = {{{"POSITION", b.floats(displacement, 3, "VEC3", kArrayBuffer, true)}}};
+  b.push("meshes", {{"name", "morph_grid"},
+                    {"primitives", {primitive}},
+                    {"weights", {0.5}},
+                    {"extras", {{"targetNames", {"bump"}}}}});
+  b.push("nodes", {{"name", "morph_grid"}, {"mesh", 0}});
+  b.doc()["scenes"] = json::array({{{"name", "scene"}, {"nodes", {0}}}});
+  b.doc()["scene"] = 0;
+  return write_glb(b, dir / "morph_primitive.glb");
+}
+
+GltfAsset texture_transform_material(const fs::path& dir) {
+  Builder b;
+  describe_textured_grid(b, 4, ImageStorage::kBufferView, "");
+  json& info = b.doc()["materials"][0]["pbrMetallicRoughness"]["baseColorTexture"];
+  info["extensions"] = {
+      {"KHR_texture_transform", {{"offset", {0.25, 0.5}}, {"rotation", 0.3}, {"scale", {2.0, 2.0}}}}};
+  // Required: without the transform the texture would be sampled in the wrong place, so a reader
+  // that does not know the extension must refuse the file rather than show it wrongly.
+  b.doc()["extensionsUsed"] = {"KHR_texture_transform"};
+  b.doc()["extensionsRequired"] = {"KHR_texture_transform"};
+  return write_glb(b, dir / "texture_transform.glb");
+}
+
+GltfAsset external_gltf(const fs::path& dir) {
+  Builder b;
+  describe_textured_grid(b, 4, ImageStorage::kUri, "texture.png");
+  const std::string& bin = b.finished_bin();
+  b.doc()["buffers"] = json::array({{{"uri", "asset.bin"}, {"byteLength", bin.size()}}});
+  const fs::path gltf = dir / "asset.gltf", bin_path = dir / "asset.bin", png = dir / "texture.png";
+  jt::write_file_atomically(bin_path.string(), bin);
+  jt::write_file_atomically(png.string(), checker_png());
+  jt::write_file_atomically(gltf.string(), b.doc().dump(2));
+  return {gltf, {gltf, bin_path, png}};
+}
+
+GltfAsset data_uri_gltf(const fs::path& dir) {
+  Builder b;
+  describe_textured_grid(b, 4, ImageStorage::kDataUri, "");
+  const std::string& bin = b.finished_bin();
+  b.doc()["buffers"] = json::array(
+      {{{"uri", "data:application/octet-stream;base64," + base64(bin)}, {"byteLength", bin.size()}}});
+  const fs::path gltf = dir / "data_uri.gltf";
+  jt::write_file_atomically(gltf.string(), b.doc().dump(2));
+  return {gltf, {gltf}};
+}
+
+}  // namespace jt::test

@@ -1,0 +1,82 @@
+// Small, valid glTF 2.0 assets (Khronos glTF 2.0 specification; GLB container per its section 4.4)
+// written by the tests themselves, for the tests of readers, writers, validators and renderers.
+// Each one exercises a part of glTF the real sample assets use: textures, node hierarchies,
+// cameras, skins, animations, morph targets, extensions, external and data-URI resources.
+//
+// Shared conventions: grids lie in the z = 0 plane, cell (i, j) spanning x in [i/n, (i+1)/n] and
+// y in [j/n, (j+1)/n] of a unit square, facing +z (normal (0, 0, 1), counter-clockwise seen from
+// +z), TEXCOORD_0 = (x, 1 - y) because glTF's UV origin is the image's top-left corner. Vertex
+// (i, j) has index j * (n + 1) + i; indices are uint16. Every vertex attribute has its own
+// bufferView (target 34962), indices theirs (target 34963); everything is 4-byte aligned.
+#pragma once
+
+#include <cstdint>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+namespace jt::test {
+
+struct GltfAsset {
+  std::filesystem::path path;                // the .glb or .gltf to open
+  std::vector<std::filesystem::path> files;  // every file written, `path` first
+};
+
+// The 64x64 RGB PNG the textured assets use: 8-pixel checkerboard squares of
+// kCheckerA (top-left) and kCheckerB.
+inline constexpr std::uint8_t kCheckerA[3] = {230, 70, 40};
+inline constexpr std::uint8_t kCheckerB[3] = {40, 90, 220};
+std::string checker_png();
+
+// dir/textured_grid.glb: one mesh "grid" of n x n cells ((n + 1)^2 vertices, 2 n^2 triangles;
+// 1 <= n <= 254 so indices fit uint16) with POSITION (min/max), NORMAL, TEXCOORD_0 and indices;
+// material "checker" whose baseColorTexture is texture 0 -> sampler 0 (linear, repeat) + image 0,
+// the checker_png() in a bufferView with mimeType image/png; one node "grid", one scene.
+GltfAsset textured_grid(const std::filesystem::path& dir, int n);
+// dir/textured_quad.glb: textured_grid with n = 1: a quad of 2 triangles and 4 vertices.
+GltfAsset textured_quad(const std::filesystem::path& dir);
+
+// dir/two_mesh_scene.glb: mesh 0 "grid" (4 x 4 cells: 25 vertices, 32 triangles) and mesh 1 "box"
+// (unit cube centred on the origin, 24 vertices with face normals, 12 triangles), both
+// POSITION + NORMAL. Nodes: 0 "root" (translation [1, 2, 3], rotation 30 degrees about +y,
+// scale [2, 2, 2], extras {"role": "root", "index": 7}) with children 1 "grid_node" (mesh 0, a
+// column-major `matrix`: scale 0.5 then translation (0, 0, -1)) and 2 "box_node" (mesh 1,
+// translation [2, 0, 0]); node 3 "camera_node" (camera 0, perspective yfov 0.8, aspectRatio 1.5,
+// znear 0.1, zfar 100; translation [0, 0, 5]). Scene 0 "scene" has roots [0, 3]. asset.extras
+// {"test_asset": "two_mesh_scene"}. Material 0 "tagged" carries extensions.EXT_jodtune_test_unknown
+// {"note": ...}, listed in extensionsUsed only; material 1 "plain" is on the box.
+GltfAsset two_mesh_scene(const std::filesystem::path& dir);
+
+// dir/skinned_strip.glb: a strip of 2 x 8 cells (3 x 9 vertices, x in [0, 0.5], y in [0, 2]) with
+// POSITION, NORMAL, JOINTS_0 (uint8 VEC4) and WEIGHTS_0 (float VEC4; multiples of 0.25 summing to
+// exactly 1; unused slots are joint 0 with weight 0). Skin 0 "skin": joints [1, 2, 3] =
+// nodes "joint0" (origin) -> "joint1" (translation [0, 1, 0]) -> "joint2" (translation [0, 1, 0]),
+// inverseBindMatrices a MAT4 float accessor (translations by 0, -1, -2 in y), skeleton node 1.
+// A vertex at height y is weighted between the joints at floor(y) and ceil(y). Node 0 "strip"
+// (mesh 0, skin 0, no transform) and node 1 are the scene roots. Animation 0 "bend": a LINEAR
+// rotation channel on node 2 ("joint1"), input times [0, 0.5, 1] (min/max given), output
+// quaternions identity, 45 degrees about +z, identity.
+GltfAsset skinned_strip(const std::filesystem::path& dir);
+
+// dir/morph_primitive.glb: a 4 x 4 grid (POSITION, NORMAL, indices) with one morph target whose
+// POSITION displacement (min/max given) lifts each interior vertex by 0.25 in z and leaves the
+// border in place; mesh weights [0.5]; mesh extras {"targetNames": ["bump"]}.
+GltfAsset morph_primitive(const std::filesystem::path& dir);
+
+// dir/texture_transform.glb: textured_grid(4)'s content, with the baseColorTexture carrying
+// extensions.KHR_texture_transform {offset [0.25, 0.5], rotation 0.3, scale [2, 2]};
+// KHR_texture_transform is in extensionsUsed and extensionsRequired.
+GltfAsset texture_transform_material(const std::filesystem::path& dir);
+
+// dir/asset.gltf + dir/asset.bin + dir/texture.png: textured_grid(4)'s content with the buffer
+// and the image referenced by relative URIs (the image has mimeType image/png).
+GltfAsset external_gltf(const std::filesystem::path& dir);
+
+// dir/data_uri.gltf: textured_grid(4)'s content as one text file, the buffer a
+// data:application/octet-stream;base64 URI and the image a data:image/png;base64 URI.
+GltfAsset data_uri_gltf(const std::filesystem::path& dir);
+
+// RFC 4648 base64 with padding, for data URIs.
+std::string base64(const std::string& bytes);
+
+}  // namespace jt::test
