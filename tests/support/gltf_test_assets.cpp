@@ -6,6 +6,7 @@
 // own bufferView so none needs a byteStride.
 #include "support/gltf_test_assets.h"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <nlohmann/json.hpp>
