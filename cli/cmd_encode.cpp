@@ -9,6 +9,9 @@
 #include "cli/command_registry.h"
 #include "codecs/draco_codec.h"
 #include "core/mesh_io.h"
+#include "tuner/asset_candidates.h"
+#include "tuner/asset_report.h"
+#include "tuner/tune_input.h"
 
 namespace {
 
@@ -18,9 +21,51 @@ struct EncodeArgs {
   bool json = false;
 };
 
+// A glTF input is encoded whole: every primitive that can be carried becomes a Draco stream with all
+// its attributes, and everything else is written back as it was.
+int run_encode_asset(const EncodeArgs& a, const jt::tuner::TuneInput& input) {
+  const auto start = std::chrono::steady_clock::now();
+  jt::tuner::check_output_kind(input, a.out);
+  jt::tuner::AssetSource source(input.asset);
+  source.build_levels({1.0}, {});
+  const jt::codecs::Encoded e = source.encode(0, a.options);
+  jt::tuner::AssetOutcome outcome = source.describe(0, a.options);
+  outcome.output_bytes = source.write(0, a.options, a.out);
+  outcome.other_bytes =
+      outcome.output_bytes - std::min(outcome.output_bytes, outcome.image_bytes + outcome.geometry_bytes_out);
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  nlohmann::json j;
+  j["file"] = a.out;
+  j["bytes"] = outcome.output_bytes;
+  j["vertices"] = e.decoded.num_vertices();
+  j["faces"] = e.decoded.num_faces();
+  j["qp"] = a.options.qp;
+  j["qn"] = a.options.qn;
+  j["qt"] = a.options.qt;
+  j["qc"] = a.options.qc;
+  j["speed"] = a.options.speed;
+  j["drc_bytes"] = e.drc_bytes;
+  j["glb_bytes"] = e.glb_bytes;
+  j["uncompressed_glb_bytes"] = source.uncompressed_bytes();
+  j["input_vertices"] = input.loaded.mesh.num_vertices();
+  j["input_faces"] = input.loaded.mesh.num_faces();
+  j["collapsed_faces"] = e.collapsed_faces;
+  j["seconds"] = seconds;
+  j["asset"] = jt::tuner::asset_json(outcome);
+  if (a.json)
+    std::cout << j.dump() << "\n";
+  else
+    std::cout << a.out << ": " << j["bytes"] << " bytes (qp " << a.options.qp << ", speed " << a.options.speed
+              << ")\n"
+              << jt::tuner::asset_summary(outcome);
+  return 0;
+}
+
 int run_encode(const EncodeArgs& a) {
   const auto start = std::chrono::steady_clock::now();
-  const jt::Mesh mesh = jt::load_mesh(a.mesh).mesh;
+  const jt::tuner::TuneInput input = jt::tuner::load_tune_input(a.mesh);
+  if (input.asset) return run_encode_asset(a, input);
+  const jt::Mesh& mesh = input.loaded.mesh;
   // encode() gives the decoded mesh and both container sizes; the file itself is then written
   // with the same settings, so its size is the glb_bytes / drc_bytes reported.
   const jt::codecs::Encoded e = jt::codecs::encode(mesh, a.options);

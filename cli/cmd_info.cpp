@@ -4,13 +4,31 @@
 #include <nlohmann/json.hpp>
 
 #include "cli/command_registry.h"
+#include "core/file_bytes.h"
+#include "core/gltf_asset.h"
+#include "core/gltf_scene_facts.h"
 #include "core/mesh_io.h"
+#include "core/mesh_readers.h"
 #include "core/topology.h"
 
 namespace {
 
+// A glTF asset is read once, whole: its scene is described and its tuned primitives are the mesh.
+jt::LoadedMesh load(const std::string& path, nlohmann::json& scene) {
+  const std::string ext = jt::lower_extension(path);
+  if (ext != "glb" && ext != "gltf") return jt::load_mesh(path);
+  const jt::GltfAsset asset = jt::read_gltf_asset(path);
+  scene = jt::scene_facts(asset);
+  jt::LoadedMesh loaded;
+  loaded.format = ext;
+  loaded.mesh = jt::asset_world_mesh(asset);
+  jt::clean_mesh(loaded.mesh, path, loaded.clean);
+  return loaded;
+}
+
 nlohmann::json mesh_facts(const std::string& path) {
-  const jt::LoadedMesh loaded = jt::load_mesh(path);
+  nlohmann::json scene;
+  const jt::LoadedMesh loaded = load(path, scene);
   const jt::Mesh& m = loaded.mesh;
   const jt::TopologyFacts topo = jt::topology_facts(m);
   const jt::BBox box = m.bbox();
@@ -34,6 +52,7 @@ nlohmann::json mesh_facts(const std::string& path) {
   j["has_normals"] = m.has_normals();
   j["has_texcoords"] = m.has_texcoords();
   j["has_colors"] = m.has_colors();
+  if (!scene.is_null()) j["scene"] = scene;
   return j;
 }
 
@@ -60,6 +79,31 @@ void print_text(const nlohmann::json& j) {
             << "  attributes:               " << (j["has_normals"].get<bool>() ? "normals " : "")
             << (j["has_texcoords"].get<bool>() ? "texcoords " : "")
             << (j["has_colors"].get<bool>() ? "colors" : "") << "\n";
+  if (!j.contains("scene")) return;
+  const nlohmann::json& s = j["scene"];
+  std::cout << "  scene: " << s["meshes"] << " meshes, " << s["primitives"].size() << " primitives, "
+            << s["nodes"] << " nodes, " << s["materials"] << " materials, " << s["textures"] << " textures, "
+            << s["images"].size() << " images, " << s["skins"] << " skins, " << s["animations"]
+            << " animations, " << s["cameras"] << " cameras\n";
+  for (const auto& p : s["primitives"]) {
+    std::cout << "    mesh " << p["mesh"] << " primitive " << p["primitive"] << ": mode " << p["mode"]
+              << ", ";
+    for (const auto& a : p["attributes"]) std::cout << a.get<std::string>() << " ";
+    std::cout << (p["material"].is_null() ? "" : "material " + p["material"].dump() + " ")
+              << (p["targets"].get<std::size_t>() ? p["targets"].dump() + " morph targets " : "")
+              << (p["draco"].get<bool>() ? "(Draco) " : "")
+              << (p["tuned"].get<bool>() ? "" : "- kept as is: " + p["reason"].get<std::string>()) << "\n";
+  }
+  for (const auto& i : s["images"])
+    std::cout << "    image: " << i["mime"].get<std::string>() << " " << i["width"] << "x" << i["height"]
+              << ", " << i["bytes"] << " bytes\n";
+  auto names = [](const nlohmann::json& list) {
+    std::string out;
+    for (const auto& e : list) out += (out.empty() ? "" : ", ") + e.get<std::string>();
+    return out.empty() ? std::string("none") : out;
+  };
+  std::cout << "    extensions used: " << names(s["extensions_used"])
+            << "; required: " << names(s["extensions_required"]) << "\n";
 }
 
 jt::cli::RegisterCommand reg{

@@ -9,6 +9,7 @@
 #include "tuner/candidate_grid.h"
 #include "tuner/lod_table.h"
 #include "tuner/tune_cli.h"
+#include "tuner/tune_input.h"
 
 namespace {
 
@@ -27,7 +28,8 @@ struct LodArgs {
 
 int run_lod(const LodArgs& a) {
   using namespace jt::tuner;
-  const jt::LoadedMesh loaded = jt::load_mesh(a.mesh);
+  const TuneInput input = load_tune_input(a.mesh);
+  const jt::LoadedMesh& loaded = input.loaded;
   LodTableOptions o;
   o.ratios = parse_ratio_list(a.ratios);
   if (a.qp == "auto") {
@@ -46,7 +48,7 @@ int run_lod(const LodArgs& a) {
   o.viewing = a.viewing.spec();
   o.distance_model = a.viewing.model();
 
-  LodTable table = build_lod_table(loaded.mesh, o);
+  LodTable table = build_lod_table(loaded.mesh, o, input.source());
   nlohmann::json j = a.out_dir.empty() ? lod_json(table, o) : write_lod_dir(table, o, a.out_dir);
   j["input"] = {
       {"path", a.mesh}, {"vertices", loaded.mesh.num_vertices()}, {"faces", loaded.mesh.num_faces()}};

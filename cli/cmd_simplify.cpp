@@ -11,6 +11,8 @@
 #include "cli/command_registry.h"
 #include "core/mesh_io.h"
 #include "lod/simplify.h"
+#include "tuner/asset_candidates.h"
+#include "tuner/tune_input.h"
 
 namespace {
 
@@ -60,6 +62,61 @@ int run_single(const SimplifyArgs& a, const jt::Mesh& mesh, jt::lod::SimplifyOpt
   if (!r.reached_target) std::cout << "  target not reached: " << r.limit_reason << "\n";
   if (r.nonmanifold_faces > 0)
     std::cout << "  " << r.nonmanifold_faces << " non-manifold input faces kept in place (locked)\n";
+  return 0;
+}
+
+// A glTF input: every tuned primitive simplified with its attributes, the rest of the asset as it was,
+// geometry written uncompressed.
+int run_asset(const SimplifyArgs& a, const jt::tuner::TuneInput& input, const jt::lod::SimplifyOptions& opt) {
+  const std::size_t input_faces = input.loaded.mesh.num_faces();
+  std::vector<double> ratios = a.ratios;
+  std::vector<std::string> files;
+  const std::string format = a.format == "glb" || a.format == "gltf" ? a.format : "";
+  if (a.chain) {
+    if (a.out_dir.empty()) throw std::runtime_error("--chain needs --out-dir DIR");
+    if (format.empty())
+      throw std::runtime_error("a glTF input's levels are written as glb or gltf (--format)");
+    fs::create_directories(a.out_dir);
+  } else {
+    if (a.out.empty()) throw std::runtime_error("--out FILE is required (or use --chain --out-dir DIR)");
+    if ((a.ratio > 0.0) == (a.faces > 0))
+      throw std::runtime_error("give exactly one of --ratio R and --faces N");
+    jt::tuner::check_output_kind(input, a.out);
+    ratios = {a.ratio > 0.0 ? a.ratio : std::min(1.0, double(a.faces) / double(input_faces))};
+  }
+  const auto start = std::chrono::steady_clock::now();
+  jt::tuner::AssetSource source(input.asset);
+  const auto& levels = source.build_levels(ratios, opt);
+  const double seconds = seconds_since(start);
+  const std::string stem = fs::path(a.mesh).stem().string();
+  nlohmann::json out = nlohmann::json::array();
+  for (std::size_t i = 0; i < levels.size(); ++i) {
+    const std::string file =
+        a.chain ? (fs::path(a.out_dir) / (stem + "_lod" + std::to_string(i) + "." + format)).string() : a.out;
+    const std::size_t bytes = source.write_uncompressed(i, file);
+    out.push_back({{"file", file},
+                   {"ratio", levels[i].ratio},
+                   {"target_faces", levels[i].target_faces},
+                   {"faces", levels[i].faces},
+                   {"vertices", levels[i].mesh.num_vertices()},
+                   {"reached_target", levels[i].reached_target},
+                   {"limit_reason", levels[i].limit_reason},
+                   {"max_quadric_error", levels[i].max_quadric_error},
+                   {"bytes", bytes}});
+  }
+  nlohmann::json j =
+      a.chain ? nlohmann::json{{"input_faces", input_faces}, {"levels", out}, {"seconds", seconds}} : out[0];
+  if (!a.chain) {
+    j["input_faces"] = input_faces;
+    j["seconds"] = seconds;
+  }
+  if (a.json) {
+    std::cout << j.dump() << "\n";
+    return 0;
+  }
+  for (const auto& l : out)
+    std::cout << l["file"].get<std::string>() << ": ratio " << l["ratio"].get<double>() << ", " << l["faces"]
+              << " faces of " << input_faces << ", " << l["bytes"] << " bytes\n";
   return 0;
 }
 
@@ -119,16 +176,18 @@ jt::cli::RegisterCommand reg{
           ->capture_default_str();
       app.add_option("--out-dir", a->out_dir, "Folder for the chain's files (<stem>_lod<i>.<format>)");
       app.add_option("--format", a->format, "Chain file format")
-          ->check(CLI::IsMember({"glb", "obj", "ply", "drc"}))
+          ->check(CLI::IsMember({"glb", "gltf", "obj", "ply", "drc"}))
           ->capture_default_str();
       app.add_flag("--unlock-boundary", a->unlock_boundary, "Let boundary vertices move along the boundary");
       app.add_flag("--unlock-seams", a->unlock_seams, "Let seam vertices slide along their seam");
       app.add_flag("--json", a->json, "Print one JSON object instead of text");
       return [a]() -> int {
-        const jt::Mesh mesh = jt::load_mesh(a->mesh).mesh;
+        const jt::tuner::TuneInput input = jt::tuner::load_tune_input(a->mesh);
         jt::lod::SimplifyOptions opt;
         opt.lock_boundary = !a->unlock_boundary;
         opt.lock_seams = !a->unlock_seams;
+        if (input.asset) return run_asset(*a, input, opt);
+        const jt::Mesh& mesh = input.loaded.mesh;
         return a->chain ? run_chain(*a, mesh, opt) : run_single(*a, mesh, opt);
       };
     }};

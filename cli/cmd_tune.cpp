@@ -6,9 +6,12 @@
 #include "cli/command_registry.h"
 #include "core/file_bytes.h"
 #include "core/mesh_io.h"
+#include "tuner/asset_report.h"
 #include "tuner/report.h"
 #include "tuner/tune.h"
 #include "tuner/tune_cli.h"
+#include "tuner/tune_input.h"
+#include "tuner/tune_output.h"
 
 namespace {
 
@@ -23,7 +26,9 @@ struct TuneArgs {
 
 int run_tune(const TuneArgs& a) {
   using namespace jt::tuner;
-  const jt::LoadedMesh loaded = jt::load_mesh(a.mesh);
+  const TuneInput input = load_tune_input(a.mesh);
+  const jt::LoadedMesh& loaded = input.loaded;
+  if (!a.out.empty()) check_output_kind(input, a.out);
   TuneOptions options;
   options.grid = a.grid.options(a.viewing.model());
   options.grid.shading = a.appearance.shading_choice();
@@ -32,21 +37,22 @@ int run_tune(const TuneArgs& a) {
   options.search.appearance_threshold = a.appearance.threshold;
   options.progress = terminal_progress("tune", a.quiet);
 
-  const TuneRun run = tune(loaded.mesh, options);
+  const TuneRun run = tune(loaded.mesh, options, input.source());
   if (options.progress) std::fprintf(stderr, "\n");
   const TuneResult& r = run.result;
   const InputFacts facts = input_facts(a.mesh, loaded);
-  const nlohmann::json report = tune_report(facts, options, r);
+  const bool ship = r.within_budget || a.best_effort;
+  const TuneOutput output = finish_tune(input, a.mesh, options, run, a.out, ship);
+  const nlohmann::json& report = output.report;
+  const std::optional<AssetOutcome>& asset = output.asset;
 
   if (!a.report.empty()) jt::write_file_atomically(a.report, report.dump(2) + "\n");
   if (!a.csv.empty()) jt::write_file_atomically(a.csv, candidates_csv(r.candidates));
-  const bool ship = r.within_budget || a.best_effort;
-  if (!a.out.empty() && ship) run.write_chosen(a.out);
 
   if (a.json)
     std::cout << report.dump() << "\n";
   else if (!a.quiet)
-    std::cout << tune_summary(facts, options, r);
+    std::cout << tune_summary(facts, options, r) << (asset ? asset_summary(*asset) : std::string());
 
   if (!r.within_budget) {
     std::cerr << "jodtune tune: " << a.mesh << ": no candidate is within JOD -" << a.search.threshold
@@ -72,7 +78,9 @@ jt::cli::RegisterCommand reg{
       a->appearance.add(app, "accept only appearance error <= X as well as the JOD budget");
       app.add_flag("--best-effort", a->best_effort,
                    "when nothing is within budget, take the best JOD and exit 0");
-      app.add_option("--out", a->out, "write the chosen candidate (.glb or .drc)");
+      app.add_option("--out", a->out,
+                     "write the chosen candidate (.glb or .drc; a glTF input is written whole as .glb, or as "
+                     ".gltf + .bin + images)");
       app.add_option("--report", a->report, "write the full JSON report");
       app.add_option("--csv", a->csv, "write the scored candidates as CSV");
       app.add_flag("--quiet", a->quiet, "no progress line, no summary");

@@ -13,7 +13,7 @@ struct TuneAllArgs {
   std::string dir, out_dir;
   unsigned jobs = 1;
   jt::tuner::SearchCli search;
-  bool quiet = false;
+  bool quiet = false, reports_only = false, best_effort = false;
   jt::tuner::ViewingCli viewing;
   jt::tuner::GridCli grid;
   jt::tuner::AppearanceCli appearance;
@@ -29,6 +29,8 @@ int run_tune_all(const TuneAllArgs& a) {
   o.tune.search.appearance_threshold = a.appearance.threshold;
   o.out_dir = a.out_dir;
   o.jobs = a.jobs;
+  o.write_files = !a.reports_only;
+  o.best_effort = a.best_effort;
   std::size_t failed = 0;
   const auto entries = tune_all(a.dir, o, [&](const BatchEntry& e) {
     if (e.status == "failed") {
@@ -50,7 +52,13 @@ jt::cli::RegisterCommand reg{
     [](CLI::App& app) {
       auto a = std::make_shared<TuneAllArgs>();
       app.add_option("dir", a->dir, "folder of meshes")->required();
-      app.add_option("--out-dir", a->out_dir, "where reports and summary.csv go")->required();
+      app.add_option("--out-dir", a->out_dir,
+                     "where the tuned files (the input tree mirrored), reports and summary.csv go")
+          ->required();
+      app.add_flag("--reports-only", a->reports_only,
+                   "write the reports and summary.csv, not the tuned files");
+      app.add_flag("--best-effort", a->best_effort,
+                   "when nothing is within budget, write the best JOD's candidate anyway");
       app.add_option("--jobs", a->jobs, "meshes tuned at once")->capture_default_str();
       a->search.add(app);
       a->grid.add(app);

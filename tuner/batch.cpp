@@ -15,6 +15,8 @@
 #include "core/file_bytes.h"
 #include "core/mesh_io.h"
 #include "tuner/report.h"
+#include "tuner/tune_input.h"
+#include "tuner/tune_output.h"
 
 namespace jt::tuner {
 
@@ -124,6 +126,14 @@ std::string report_name(const std::string& dir, const std::string& mesh) {
   return out + ".json";
 }
 
+std::string tuned_name(const std::string& dir, const std::string& mesh) {
+  fs::path rel = fs::path(mesh).lexically_relative(dir);
+  if (rel.empty() || rel.generic_string().rfind("..", 0) == 0) rel = fs::path(mesh).filename();
+  const std::string ext = lower_extension(mesh);
+  if (ext != "glb" && ext != "gltf") rel.replace_extension(".glb");
+  return rel.generic_string();
+}
+
 std::vector<BatchEntry> tune_all(const std::string& dir, const BatchOptions& options,
                                  const std::function<void(const BatchEntry&)>& on_done) {
   if (options.out_dir.empty()) throw std::runtime_error("tune-all needs an output folder");
@@ -136,7 +146,14 @@ std::vector<BatchEntry> tune_all(const std::string& dir, const BatchOptions& opt
   for (std::size_t i = 0; i < meshes.size(); ++i) {
     entries[i].mesh = meshes[i];
     entries[i].report = (fs::path(options.out_dir) / report_name(dir, meshes[i])).string();
+    if (options.write_files)
+      entries[i].output = (fs::path(options.out_dir) / tuned_name(dir, meshes[i])).string();
   }
+  // Two inputs that would write one file (m.obj and m.glb side by side) keep their full names.
+  for (std::size_t i = 0; i < entries.size(); ++i)
+    for (std::size_t k = 0; k < i && !entries[i].output.empty(); ++k)
+      if (entries[k].output == entries[i].output)
+        entries[i].output = entries[i].report.substr(0, entries[i].report.size() - 5) + ".glb";
 
   std::atomic<std::size_t> next{0};
   std::mutex done_mutex;
@@ -148,12 +165,16 @@ std::vector<BatchEntry> tune_all(const std::string& dir, const BatchOptions& opt
         e.status = "skipped";
       } else {
         try {
-          const LoadedMesh loaded = load_mesh(e.mesh);
+          const TuneInput input = load_tune_input(e.mesh);
           TuneOptions t = options.tune;
           t.progress = nullptr;
-          const TuneRun run = tune(loaded.mesh, t);
-          const nlohmann::json report = tune_report(input_facts(e.mesh, loaded), t, run.result);
-          write_file_atomically(e.report, report.dump(2) + "\n");
+          const TuneRun run = tune(input.loaded.mesh, t, input.source());
+          if (!e.output.empty()) fs::create_directories(fs::path(e.output).parent_path());
+          // The tuned file first, the report last: a report present means the mesh is done.
+          const TuneOutput output =
+              finish_tune(input, e.mesh, t, run, e.output, run.result.within_budget || options.best_effort);
+          if (output.written_bytes == 0) e.output.clear();
+          write_file_atomically(e.report, output.report.dump(2) + "\n");
           e.status = "tuned";
         } catch (const std::exception& ex) {
           // One line, like the CLI's errors; the report is not written, so a rerun retries it.

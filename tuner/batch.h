@@ -14,11 +14,15 @@ struct BatchOptions {
   TuneOptions tune;
   std::string out_dir;
   unsigned jobs = 1;  // meshes tuned at once (each also scores its candidates in parallel)
+  // Write each chosen candidate under out_dir (tuned_name), not just its report.
+  bool write_files = true;
+  bool best_effort = false;  // write the best candidate even when none is within budget
 };
 
 struct BatchEntry {
   std::string mesh;    // path as found
   std::string report;  // report path inside out_dir
+  std::string output;  // tuned file inside out_dir (empty with write_files off)
   std::string status;  // "tuned", "skipped" (report existed), "failed"
   std::string error;   // for failed
   double seconds = 0.0;
@@ -30,6 +34,10 @@ std::vector<std::string> find_meshes(const std::string& dir, const std::string& 
 
 // The report file for a mesh: its path relative to dir with '/' turned into "__", plus ".json".
 std::string report_name(const std::string& dir, const std::string& mesh);
+
+// The tuned file for a mesh: its path relative to dir, mirrored under the output folder; a glTF asset
+// keeps its name (.glb or .gltf), any other mesh becomes <stem>.glb.
+std::string tuned_name(const std::string& dir, const std::string& mesh);
 
 // Tunes every mesh, writes <out_dir>/<report_name> for each and <out_dir>/summary.csv (built from
 // every report present, so a resumed run's summary covers the earlier runs too). `on_done` is

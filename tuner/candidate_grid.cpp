@@ -89,28 +89,34 @@ std::vector<double> parse_ratio_list(const std::string& text) {
 CandidateGrid::CandidateGrid(const Mesh& original, const GridOptions& options,
                              const retarget::Viewing& viewing, double threshold,
                              std::optional<double> appearance_threshold)
+    : CandidateGrid(nullptr, original, options, viewing, threshold, appearance_threshold) {}
+
+CandidateGrid::CandidateGrid(std::unique_ptr<CandidateSource> source, const Mesh& original,
+                             const GridOptions& options, const retarget::Viewing& viewing, double threshold,
+                             std::optional<double> appearance_threshold)
     : options_(options),
       viewing_(viewing),
       threshold_(threshold),
       appearance_threshold_(appearance_threshold),
       original_(original),
-      original_faces_(original.num_faces()) {
+      original_faces_(original.num_faces()),
+      source_(source ? std::move(source) : mesh_source(original_)) {
   if (original.num_faces() == 0) throw std::runtime_error("mesh has no faces");
   if (options_.qps.empty() || options_.ratios.empty())
     throw std::runtime_error("empty candidate grid (no qp or no ratio)");
   check_appearance_threshold(appearance_threshold_, options_.shading);
 
   auto start = std::chrono::steady_clock::now();
-  levels_ = lod::simplify_chain(original, options_.ratios, options_.simplify);
+  levels_ = &source_->build_levels(options_.ratios, options_.simplify);
   levels_seconds = seconds_since(start);
 
   start = std::chrono::steady_clock::now();
-  const std::size_t n = levels_.size() * options_.qps.size();
+  const std::size_t n = levels_->size() * options_.qps.size();
   encoded_.resize(n);
   tbb::parallel_for(std::size_t(0), n, [&](std::size_t i) {
     codecs::EncodeOptions e = options_.encode;
     e.qp = options_.qps[i % options_.qps.size()];
-    encoded_[i] = codecs::encode(levels_[i / options_.qps.size()].mesh, e);
+    encoded_[i] = source_->encode(i / options_.qps.size(), e);
   });
   encode_seconds = seconds_since(start);
 
@@ -131,8 +137,8 @@ std::size_t CandidateGrid::bytes(const GridIndex& c) const {
 
 retarget::CandidateKind CandidateGrid::kind_of(std::size_t level) const {
   // A level that kept every triangle is the original geometry: only quantization changed it.
-  return levels_[level].faces == original_faces_ ? retarget::CandidateKind::Quantization
-                                                 : retarget::CandidateKind::Both;
+  return (*levels_)[level].faces == original_faces_ ? retarget::CandidateKind::Quantization
+                                                    : retarget::CandidateKind::Both;
 }
 
 CandidateRecord CandidateGrid::score(const codecs::Encoded& encoded, retarget::CandidateKind kind) const {
@@ -157,7 +163,7 @@ std::vector<double> CandidateGrid::evaluate(const std::vector<GridIndex>& batch)
     const std::size_t i = at(batch[k]);
     CandidateRecord r = score(encoded_[i], kind_of(batch[k].level));
     r.level = batch[k].level;
-    r.ratio = levels_[batch[k].level].ratio;
+    r.ratio = (*levels_)[batch[k].level].ratio;
     r.qp = options_.qps[batch[k].qp_index];
     records_[i] = std::move(r);
     done_[i] = 1;
@@ -181,7 +187,7 @@ CandidateRecord CandidateGrid::score_full_resolution(int qp) {
   codecs::EncodeOptions e = options_.encode;
   e.qp = qp;
   const auto start = std::chrono::steady_clock::now();
-  const codecs::Encoded encoded = codecs::encode(original_, e);
+  const codecs::Encoded encoded = source_->encode_input(e);
   CandidateRecord r = score(encoded, retarget::CandidateKind::Quantization);
   r.level = 0;
   r.ratio = 1.0;
@@ -190,10 +196,10 @@ CandidateRecord CandidateGrid::score_full_resolution(int qp) {
   return r;
 }
 
-void CandidateGrid::write(const GridIndex& c, const std::string& path) const {
+std::size_t CandidateGrid::write(const GridIndex& c, const std::string& path) const {
   codecs::EncodeOptions e = options_.encode;
   e.qp = options_.qps[c.qp_index];
-  codecs::write_encoded(levels_[c.level].mesh, e, path);
+  return source_->write(c.level, e, path);
 }
 
 }  // namespace jt::tuner

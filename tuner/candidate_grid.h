@@ -10,6 +10,7 @@
 #include "codecs/draco_codec.h"
 #include "lod/simplify.h"
 #include "retarget/model.h"
+#include "tuner/candidate_source.h"
 #include "tuner/scorer.h"
 #include "tuner/search.h"
 
@@ -54,9 +55,14 @@ class CandidateGrid : public CandidateEvaluator {
   // the reference side of the metrics on `original`.
   CandidateGrid(const Mesh& original, const GridOptions& options, const retarget::Viewing& viewing,
                 double threshold, std::optional<double> appearance_threshold = std::nullopt);
+  // The same over another source of candidates (a glTF asset's primitives); `original` is the
+  // source's input as the metrics see it.
+  CandidateGrid(std::unique_ptr<CandidateSource> source, const Mesh& original, const GridOptions& options,
+                const retarget::Viewing& viewing, double threshold,
+                std::optional<double> appearance_threshold = std::nullopt);
   ~CandidateGrid() override;
 
-  std::size_t num_levels() const override { return levels_.size(); }
+  std::size_t num_levels() const override { return levels_->size(); }
   std::size_t num_qps() const override { return options_.qps.size(); }
   std::size_t bytes(const GridIndex& c) const override;
   // Scores the batch in parallel, keeping each candidate's record.
@@ -67,13 +73,14 @@ class CandidateGrid : public CandidateEvaluator {
   const CandidateRecord& record(const GridIndex& c) const { return records_[at(c)]; }
   // A full-resolution candidate at any qp, in the grid or not (the baselines), scored on demand.
   CandidateRecord score_full_resolution(int qp);
-  const lod::LodLevel& level(std::size_t i) const { return levels_[i]; }
+  const lod::LodLevel& level(std::size_t i) const { return (*levels_)[i]; }
+  const CandidateSource& source() const { return *source_; }
   const GridOptions& options() const { return options_; }
   const ReferenceScorer& scorer() const { return *scorer_; }
   const Mesh& original() const { return original_; }
   // Writes a candidate (re-encoded with the same settings, so the bytes are the ones reported) as
   // .glb or .drc by extension, through a temporary file and a rename.
-  void write(const GridIndex& c, const std::string& path) const;
+  std::size_t write(const GridIndex& c, const std::string& path) const;  // bytes written
 
   double levels_seconds = 0, encode_seconds = 0, reference_seconds = 0, scoring_seconds = 0;
 
@@ -89,8 +96,9 @@ class CandidateGrid : public CandidateEvaluator {
   std::optional<double> appearance_threshold_;
   Mesh original_;
   std::size_t original_faces_;
-  std::vector<lod::LodLevel> levels_;
-  std::vector<codecs::Encoded> encoded_;  // at(level, qp)
+  std::unique_ptr<CandidateSource> source_;
+  const std::vector<lod::LodLevel>* levels_ = nullptr;  // owned by source_
+  std::vector<codecs::Encoded> encoded_;                // at(level, qp)
   std::vector<CandidateRecord> records_;
   std::vector<char> done_;
   std::unique_ptr<ReferenceScorer> scorer_;

@@ -35,16 +35,17 @@ struct Shipped {
   int qp = 0;
 };
 
-Shipped ship(const Mesh& level, int qp, const codecs::EncodeOptions& base) {
+Shipped ship(const CandidateSource& source, const lod::LodLevel& level, std::size_t index, int qp,
+             const codecs::EncodeOptions& base) {
   Shipped s;
   if (qp <= 0) {
-    s.mesh = level;
-    s.bytes = codecs::uncompressed_glb_size(level);
+    s.mesh = level.mesh;
+    s.bytes = source.uncompressed_level_bytes(index);
     return s;
   }
   codecs::EncodeOptions e = base;
   e.qp = qp;
-  codecs::Encoded enc = codecs::encode(level, e);
+  codecs::Encoded enc = source.encode(index, e);
   s.mesh = std::move(enc.decoded);
   s.bytes = enc.glb_bytes;
   s.qp = qp;
@@ -95,19 +96,21 @@ class SwapModel {
 
 }  // namespace
 
-LodTable build_lod_table(const Mesh& mesh, const LodTableOptions& o) {
+LodTable build_lod_table(const Mesh& mesh, const LodTableOptions& o,
+                         std::shared_ptr<CandidateSource> source) {
   const auto start = std::chrono::steady_clock::now();
   if (mesh.num_faces() == 0) throw std::runtime_error("mesh has no faces");
   if (!(o.threshold > 0.0)) throw std::runtime_error("LOD threshold must be > 0");
   if (o.qp_auto && o.auto_qps.empty()) throw std::runtime_error("--qp auto needs qps to choose from");
   LodTable table;
+  table.source = source ? std::move(source) : std::shared_ptr<CandidateSource>(mesh_source(mesh));
   table.me = object_half_size(mesh);
   table.bounding_radius = 0.5 * mesh.bbox().diagonal();
   if (!(table.me > 0.0)) throw std::runtime_error("mesh has a degenerate bounding box");
   const SwapModel model(o, table.me);
   const retarget::Viewing nearest = o.viewing.resolve(table.me);
 
-  const std::vector<lod::LodLevel> levels = lod::simplify_chain(mesh, o.ratios, o.simplify);
+  const std::vector<lod::LodLevel>& levels = table.source->build_levels(o.ratios, o.simplify);
   const std::size_t n = levels.size();
   std::vector<Shipped> shipped(n);
   std::vector<MetricValues> values(n);
@@ -127,7 +130,7 @@ LodTable build_lod_table(const Mesh& mesh, const LodTableOptions& o) {
   if (!o.qp_auto) {
     const int qp = o.qp.value_or(0);
     tbb::parallel_for(std::size_t(0), n,
-                      [&](std::size_t i) { shipped[i] = ship(levels[i].mesh, qp, o.encode); });
+                      [&](std::size_t i) { shipped[i] = ship(*table.source, levels[i], i, qp, o.encode); });
     // Step compares each level with the previous one as shipped; cumulative with the original.
     tbb::parallel_for(std::size_t(0), n, [&](std::size_t i) {
       if (i == 0 || o.criterion == SwapCriterion::Cumulative)
@@ -151,7 +154,7 @@ LodTable build_lod_table(const Mesh& mesh, const LodTableOptions& o) {
       std::vector<Shipped> tries(o.auto_qps.size());
       std::vector<MetricValues> scored(o.auto_qps.size());
       tbb::parallel_for(std::size_t(0), tries.size(), [&](std::size_t k) {
-        tries[k] = ship(levels[i].mesh, o.auto_qps[k], o.encode);
+        tries[k] = ship(*table.source, levels[i], i, o.auto_qps[k], o.encode);
         scored[k] = ref.measure(tries[k].mesh);
       });
       // A qp is acceptable when the encoded level holds its budget where the plain level would
@@ -215,7 +218,7 @@ LodTable build_lod_table(const Mesh& mesh, const LodTableOptions& o) {
       row.jod_at_swap = model.jod_at(values[i], kind, distance[i]);
     }
     row.mesh = std::move(shipped[i].mesh);
-    row.source = levels[i].mesh;
+    row.source_level = i;
     table.levels.push_back(std::move(row));
   }
   table.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
@@ -275,9 +278,9 @@ nlohmann::json write_lod_dir(LodTable& table, const LodTableOptions& o, const st
     if (r.qp > 0) {
       codecs::EncodeOptions e = o.encode;
       e.qp = r.qp;
-      codecs::write_encoded(r.source, e, path);
+      table.source->write(r.source_level, e, path);
     } else {
-      save_mesh(r.source, path);
+      table.source->write_uncompressed(r.source_level, path);
     }
   }
   const nlohmann::json j = lod_json(table, o);

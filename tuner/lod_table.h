@@ -2,6 +2,7 @@
 // from the inverse of the retargeting model, in engine terms too (Unity, Unreal).
 #pragma once
 
+#include <memory>
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
@@ -9,6 +10,7 @@
 
 #include "codecs/draco_codec.h"
 #include "lod/simplify.h"
+#include "tuner/candidate_source.h"
 #include "tuner/scorer.h"
 #include "tuner/viewing_spec.h"
 
@@ -60,16 +62,20 @@ struct LodRow {
   std::string decided_by;                 // metric that set the distance
   std::string file;                       // set when written
   Mesh mesh;                              // the level as shipped (decoded when encoded): what the metrics saw
-  Mesh source;                            // the simplified level before encoding: what the writer encodes
+  std::size_t source_level = 0;           // the source's level this row ships
 };
 
 struct LodTable {
+  std::shared_ptr<CandidateSource> source;  // writes the levels
   double me = 0.0, bounding_radius = 0.0;
   std::vector<LodRow> levels;
   double seconds = 0.0;
 };
 
-LodTable build_lod_table(const Mesh& mesh, const LodTableOptions& options);
+// `source` supplies the levels and their encodings (a glTF asset's, tuner/asset_candidates.h);
+// without one the mesh itself is simplified. `mesh` is what the metrics compare against.
+LodTable build_lod_table(const Mesh& mesh, const LodTableOptions& options,
+                         std::shared_ptr<CandidateSource> source = nullptr);
 
 // Writes one GLB per level (level_<i>.glb, Draco-compressed when the level has a qp) and lod.json;
 // fills in each row's file. Returns the lod.json object.

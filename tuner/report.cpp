@@ -144,7 +144,10 @@ nlohmann::json tune_report(const InputFacts& input, const TuneOptions& options, 
                         {"fmpd", number_or_null(b.metrics.fmpd)},
                         {"appearance", number_or_null(b.metrics.appearance)},
                         {"saved_bytes", b.saved_bytes},
-                        {"saved_fraction", b.saved_fraction}};
+                        {"saved_fraction", b.saved_fraction},
+                        {"geometry_bytes", b.geometry_bytes},
+                        {"saved_geometry_bytes", b.saved_geometry_bytes},
+                        {"saved_geometry_fraction", b.saved_geometry_fraction}};
     if (b.qp) j["qp"] = b.qp;
     baselines.push_back(j);
   }
@@ -231,10 +234,11 @@ std::string tune_summary(const InputFacts& input, const TuneOptions& options, co
     const std::string size = format_bytes(b.bytes);
     const std::string delta = format_bytes(std::size_t(std::llabs(b.saved_bytes)));
     // A baseline smaller than the choice is one the budget rejects (or ties): say so plainly.
-    std::snprintf(buf, sizeof buf, "  vs %-24s %10s  JOD %7.3f%-15s %s %s%s (%.1f%%)\n", b.name.c_str(),
-                  size.c_str(), b.jod, b.within_budget ? "" : " (over budget)",
+    std::snprintf(buf, sizeof buf,
+                  "  vs %-24s %10s  JOD %7.3f%-15s %s %s%s (%.1f%% of the file, %.1f%% of the geometry)\n",
+                  b.name.c_str(), size.c_str(), b.jod, b.within_budget ? "" : " (over budget)",
                   b.saved_bytes >= 0 ? "saves" : "costs", delta.c_str(), b.saved_bytes >= 0 ? "" : " more",
-                  100.0 * std::fabs(b.saved_fraction));
+                  100.0 * std::fabs(b.saved_fraction), 100.0 * b.saved_geometry_fraction);
     out << buf;
   }
   return out.str();

@@ -39,6 +39,7 @@ Baseline make_baseline(const std::string& name, const std::string& description, 
   b.description = description;
   b.qp = r.qp;
   b.bytes = r.bytes;
+  b.geometry_bytes = r.drc_bytes;
   b.jod = r.judgement.jod;
   b.metrics = r.metrics;
   b.within_budget = r.within_budget;
@@ -47,7 +48,7 @@ Baseline make_baseline(const std::string& name, const std::string& description, 
 
 }  // namespace
 
-TuneRun tune(const Mesh& mesh, const TuneOptions& options) {
+TuneRun tune(const Mesh& mesh, const TuneOptions& options, std::unique_ptr<CandidateSource> source) {
   const auto start = std::chrono::steady_clock::now();
   TuneRun run;
   TuneResult& out = run.result;
@@ -57,8 +58,8 @@ TuneRun tune(const Mesh& mesh, const TuneOptions& options) {
   if (!(out.me > 0.0)) throw std::runtime_error("mesh has a degenerate bounding box");
   out.viewing = options.viewing.resolve(out.me);
 
-  run.grid = std::make_unique<CandidateGrid>(mesh, options.grid, out.viewing, options.search.threshold,
-                                             options.search.appearance_threshold);
+  run.grid = std::make_unique<CandidateGrid>(std::move(source), mesh, options.grid, out.viewing,
+                                             options.search.threshold, options.search.appearance_threshold);
   CandidateGrid& grid = *run.grid;
   out.levels = grid.num_levels();
   out.grid_size = grid.num_levels() * grid.num_qps();
@@ -77,7 +78,8 @@ TuneRun tune(const Mesh& mesh, const TuneOptions& options) {
   Baseline raw;
   raw.name = "uncompressed";
   raw.description = "the original as an uncompressed GLB (float32 positions, uint32 indices)";
-  raw.bytes = codecs::uncompressed_glb_size(mesh);
+  raw.bytes = grid.source().uncompressed_bytes();
+  raw.geometry_bytes = grid.source().uncompressed_geometry_bytes();
   out.baselines.push_back(raw);
   out.timings.baselines = seconds_since(baseline_start) - (grid.scoring_seconds - scoring_before);
 
@@ -122,9 +124,14 @@ TuneRun tune(const Mesh& mesh, const TuneOptions& options) {
 
   if (out.chosen) {
     const std::size_t chosen_bytes = out.candidates[*out.chosen].bytes;
+    const std::size_t chosen_geometry = out.candidates[*out.chosen].drc_bytes;
     for (Baseline& b : out.baselines) {
       b.saved_bytes = static_cast<long long>(b.bytes) - static_cast<long long>(chosen_bytes);
       b.saved_fraction = b.bytes ? double(b.saved_bytes) / double(b.bytes) : 0.0;
+      b.saved_geometry_bytes =
+          static_cast<long long>(b.geometry_bytes) - static_cast<long long>(chosen_geometry);
+      b.saved_geometry_fraction =
+          b.geometry_bytes ? double(b.saved_geometry_bytes) / double(b.geometry_bytes) : 0.0;
     }
   }
 
@@ -136,9 +143,16 @@ TuneRun tune(const Mesh& mesh, const TuneOptions& options) {
   return run;
 }
 
-void TuneRun::write_chosen(const std::string& path) const {
+codecs::EncodeOptions TuneRun::chosen_options() const {
+  if (!result.chosen || !grid) throw std::runtime_error("no candidate was chosen");
+  codecs::EncodeOptions e = grid->options().encode;
+  e.qp = grid->options().qps[result.candidate_index[*result.chosen].qp_index];
+  return e;
+}
+
+std::size_t TuneRun::write_chosen(const std::string& path) const {
   if (!result.chosen || !grid) throw std::runtime_error(path + ": no candidate to write");
-  grid->write(result.candidate_index[*result.chosen], path);
+  return grid->write(result.candidate_index[*result.chosen], path);
 }
 
 }  // namespace jt::tuner

@@ -28,12 +28,16 @@ struct Baseline {
   std::string description;  // one line, for reports
   int qp = 0;               // 0 for uncompressed
   std::size_t bytes = 0;
+  std::size_t geometry_bytes = 0;  // the geometry's share of bytes (Draco streams, or uncompressed)
   double jod = 0.0;
   MetricValues metrics;  // NaN for uncompressed (it is the original)
   bool within_budget = true;
   // What the chosen candidate saves against it (negative when the baseline is smaller).
   long long saved_bytes = 0;
   double saved_fraction = 0.0;
+  // The same against the geometry alone.
+  long long saved_geometry_bytes = 0;
+  double saved_geometry_fraction = 0.0;
 };
 
 struct TuneTimings {
@@ -61,9 +65,13 @@ struct TuneResult {
 struct TuneRun {
   TuneResult result;
   std::unique_ptr<CandidateGrid> grid;
-  void write_chosen(const std::string& path) const;  // throws when nothing was chosen
+  std::size_t write_chosen(const std::string& path) const;  // bytes written; throws when nothing was chosen
+  // The chosen candidate's settings (qp and the rest), for describing it.
+  codecs::EncodeOptions chosen_options() const;
 };
 
-TuneRun tune(const Mesh& mesh, const TuneOptions& options);
+// `source` supplies the candidates (a glTF asset's, tuner/asset_candidates.h); without one the mesh
+// itself is simplified and encoded. `mesh` is what the metrics compare against either way.
+TuneRun tune(const Mesh& mesh, const TuneOptions& options, std::unique_ptr<CandidateSource> source = nullptr);
 
 }  // namespace jt::tuner

@@ -70,5 +70,8 @@ int main(int argc, char** argv) {
   jt::save_glb(grid, (out / "glb" / "grid.glb").string());
   jt::save_drc(sphere, (out / "drc" / "sphere.drc").string());
   jt::save_drc(grid, (out / "drc" / "grid.drc").string());
+  // The asset round trip starts from the same GLBs.
+  fs::create_directories(out / "asset");
+  for (const char* f : {"sphere.glb", "grid.glb"}) fs::copy_file(out / "glb" / f, out / "asset" / f);
   return 0;
 }

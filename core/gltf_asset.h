@@ -1,0 +1,110 @@
+// A whole glTF 2.0 document (.glb, or .gltf with external or data: resources), kept as the source of
+// truth so that everything jodtune does not tune is written back as it came in. Reading checks every
+// index, range and count against what the file can back before anything is decoded (Draco's own
+// glTF importer trusts them and has crashed on malformed input, so it is not used).
+// Specification: The Khronos Group, "glTF 2.0 Specification" (2021), and the KHR_draco_mesh_compression,
+// KHR_mesh_quantization and KHR_texture_transform extension specifications.
+#pragma once
+
+#include <Eigen/Core>
+#include <array>
+#include <cstddef>
+#include <filesystem>
+#include <nlohmann/json.hpp>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "core/mesh.h"
+#include "core/primitive_geometry.h"
+
+namespace jt {
+
+// One primitive of one mesh, as read. A primitive is tuned only when it can be written back without
+// loss; otherwise it is copied byte for byte and `reason` says why.
+struct AssetPrimitive {
+  std::size_t mesh = 0, primitive = 0;
+  int mode = 4;  // as written (strips and fans are triangulated in `geometry`)
+  std::optional<std::size_t> material;
+  std::size_t morph_targets = 0;
+  bool draco = false;  // stored with KHR_draco_mesh_compression (geometry is the decoded stream)
+  bool tuned = false;
+  std::string reason;          // why it is not tuned (empty when tuned)
+  PrimitiveGeometry geometry;  // local space; empty when the primitive is not tuned
+  // The bytes its geometry occupies: (bufferView, first byte, end) of every accessor or Draco stream
+  // it reads, and their union's size. Interleaved or shared views are counted once.
+  std::vector<std::array<std::size_t, 3>> geometry_ranges;
+  std::size_t geometry_bytes = 0;
+};
+
+// The size of the union of byte ranges (bufferView, first, end).
+std::size_t union_bytes(std::vector<std::array<std::size_t, 3>> ranges);
+
+// A node that draws a mesh, with the node's world transform in the default scene.
+struct MeshInstance {
+  std::size_t node = 0, mesh = 0;
+  Eigen::Matrix4d world = Eigen::Matrix4d::Identity();
+};
+
+struct AssetImage {
+  std::string bytes;  // exactly as stored
+  std::string mime;   // from the header (image/png, image/jpeg, image/webp, image/ktx2)
+  std::uint32_t width = 0, height = 0;
+  bool external = false;  // came from a file next to a .gltf
+};
+
+struct GltfAsset {
+  std::string name;  // the path it was read from (labels messages)
+  bool binary = false;
+  std::filesystem::path folder;  // of a .gltf, where its relative URIs resolve
+  nlohmann::json doc;
+  std::vector<std::string> buffers;  // bytes of every buffer
+  std::vector<AssetImage> images;    // one per doc["images"]
+  std::vector<AssetPrimitive> primitives;
+  std::vector<MeshInstance> instances;  // default scene (or every root node when there is none)
+  std::size_t input_bytes = 0;          // the file, plus external buffers and images
+
+  const AssetPrimitive* find(std::size_t mesh, std::size_t primitive) const;
+  std::size_t image_bytes() const;
+  std::size_t tuned_geometry_bytes() const;  // the union over every tuned primitive
+};
+
+// Reads a .glb or .gltf by extension. Throws MeshIoError with one line naming the file and the fault.
+GltfAsset read_gltf_asset(const std::string& path);
+// The same on bytes already in memory: a GLB, or a .gltf JSON text whose resources are all data URIs.
+GltfAsset parse_gltf_asset(std::string_view bytes, const std::string& name);
+
+// Required extensions whose meaning leaves geometry alone or that the reader decodes; any other
+// required extension is refused by name.
+bool is_supported_required_extension(const std::string& name);
+
+// The world-space triangles of every tuned primitive of every instance, merged: positions welded
+// exactly, normals and TEXCOORD_0 kept per corner when every primitive has them, COLOR_0 per vertex.
+// `geometry_of(i)` gives the geometry to use for primitives[i] (the read one, or a candidate's).
+// Throws MeshIoError when nothing is left to tune.
+template <typename GeometryOf>
+Mesh asset_world_mesh(const GltfAsset& asset, GeometryOf geometry_of);
+Mesh asset_world_mesh(const GltfAsset& asset);
+
+// Implementation detail of asset_world_mesh.
+struct WorldPiece {
+  const PrimitiveGeometry* geometry;
+  const Eigen::Matrix4d* world;
+};
+Mesh merge_world_pieces(const std::vector<WorldPiece>& pieces, const std::string& name);
+// MeshIoError saying why no primitive of the scene can be tuned.
+[[noreturn]] void throw_nothing_to_tune(const GltfAsset& asset);
+
+template <typename GeometryOf>
+Mesh asset_world_mesh(const GltfAsset& asset, GeometryOf geometry_of) {
+  std::vector<WorldPiece> pieces;
+  for (const MeshInstance& inst : asset.instances)
+    for (std::size_t i = 0; i < asset.primitives.size(); ++i)
+      if (asset.primitives[i].tuned && asset.primitives[i].mesh == inst.mesh)
+        pieces.push_back({&geometry_of(i), &inst.world});
+  if (pieces.empty()) throw_nothing_to_tune(asset);
+  return merge_world_pieces(pieces, asset.name);
+}
+
+}  // namespace jt

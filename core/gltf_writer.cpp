@@ -1,0 +1,429 @@
+// glTF 2.0 writer that changes only the replaced primitives (see gltf_writer.h). Indices of
+// accessors and buffer views are renumbered after compaction, and every place the core
+// specification and the known extensions refer to them is remapped; unknown extensions are copied
+// verbatim (an unknown extension that names an accessor or buffer view by index is not remapped).
+#include "core/gltf_writer.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <filesystem>
+#include <limits>
+
+#include "core/file_bytes.h"
+#include "core/gltf_document.h"
+#include "core/mesh_io.h"
+
+namespace jt {
+
+using nlohmann::json;
+
+namespace {
+
+constexpr std::size_t kNone = std::numeric_limits<std::size_t>::max();
+
+const char* type_name(int components) {
+  switch (components) {
+    case 1:
+      return "SCALAR";
+    case 2:
+      return "VEC2";
+    case 3:
+      return "VEC3";
+    default:
+      return "VEC4";
+  }
+}
+
+struct Builder {
+  const GltfAsset& asset;
+  const AssetReplacements& replacements;
+  AssetFormat format;
+  json out;
+  std::vector<char> keep_accessor, keep_view;
+  std::vector<std::size_t> accessor_map, view_map;
+  std::string bin;
+  json views = json::array(), accessors = json::array();
+
+  void mark_accessor(const json& v) {
+    if (!v.is_number_unsigned()) return;
+    const std::size_t a = v.get<std::size_t>();
+    if (a >= keep_accessor.size()) return;
+    keep_accessor[a] = 1;
+    const json& acc = asset.doc["accessors"][a];
+    if (acc.contains("bufferView")) mark_view(acc["bufferView"]);
+    if (acc.contains("sparse"))
+      for (const char* part : {"indices", "values"}) mark_view(acc["sparse"][part]["bufferView"]);
+  }
+  void mark_view(const json& v) {
+    if (v.is_number_unsigned() && v.get<std::size_t>() < keep_view.size())
+      keep_view[v.get<std::size_t>()] = 1;
+  }
+  template <typename F>
+  void for_each_primitive(F f) {
+    if (!out.contains("meshes")) return;
+    std::size_t i = 0;
+    for (std::size_t m = 0; m < out["meshes"].size(); ++m)
+      for (std::size_t p = 0; p < out["meshes"][m]["primitives"].size(); ++p, ++i)
+        f(out["meshes"][m]["primitives"][p], asset.primitives[i], replacements[i]);
+  }
+
+  // Which accessors and views are still needed once the replaced primitives have new geometry.
+  void mark() {
+    keep_accessor.assign(out.value("accessors", json::array()).size(), 0);
+    keep_view.assign(out.value("bufferViews", json::array()).size(), 0);
+    for_each_primitive([&](json& prim, const AssetPrimitive&, const DracoReplacement* r) {
+      if (r) return;
+      for (const auto& item : prim["attributes"].items()) mark_accessor(item.value());
+      if (prim.contains("indices")) mark_accessor(prim["indices"]);
+      if (prim.contains("targets"))
+        for (const json& t : prim["targets"])
+          if (t.is_object())
+            for (const auto& item : t.items()) mark_accessor(item.value());
+      if (prim.contains("extensions") && prim["extensions"].contains("KHR_draco_mesh_compression"))
+        mark_view(prim["extensions"]["KHR_draco_mesh_compression"]["bufferView"]);
+    });
+    for (const json& s : out.value("skins", json::array()))
+      if (s.contains("inverseBindMatrices")) mark_accessor(s["inverseBindMatrices"]);
+    for (const json& an : out.value("animations", json::array()))
+      for (const json& s : an.value("samplers", json::array())) {
+        if (s.contains("input")) mark_accessor(s["input"]);
+        if (s.contains("output")) mark_accessor(s["output"]);
+      }
+    for (const json& n : out.value("nodes", json::array()))
+      if (n.contains("extensions") && n["extensions"].contains("EXT_mesh_gpu_instancing"))
+        for (const auto& item :
+             n["extensions"]["EXT_mesh_gpu_instancing"].value("attributes", json::object()).items())
+          mark_accessor(item.value());
+    for (const json& img : out.value("images", json::array()))
+      if (img.contains("bufferView")) mark_view(img["bufferView"]);
+  }
+
+  void remap_accessor(json& v) const {
+    if (v.is_number_unsigned() && v.get<std::size_t>() < accessor_map.size())
+      v = accessor_map[v.get<std::size_t>()];
+  }
+  void remap_view(json& v) const {
+    if (v.is_number_unsigned() && v.get<std::size_t>() < view_map.size()) v = view_map[v.get<std::size_t>()];
+  }
+
+  // Appends bytes as a new buffer view, keeping `phase` (the old offset mod 4) so that accessors
+  // inside it stay aligned as they were.
+  std::size_t add_view(std::string_view bytes, std::size_t phase, json view) {
+    while (bin.size() % 4 != phase % 4) bin.push_back('\0');
+    view["buffer"] = 0;
+    view["byteOffset"] = bin.size();
+    view["byteLength"] = bytes.size();
+    if (view["byteOffset"] == 0) view.erase("byteOffset");
+    bin.append(bytes.data(), bytes.size());
+    views.push_back(std::move(view));
+    return views.size() - 1;
+  }
+
+  void copy_kept() {
+    view_map.assign(keep_view.size(), kNone);
+    for (std::size_t v = 0; v < keep_view.size(); ++v) {
+      if (!keep_view[v]) continue;
+      const json& old = asset.doc["bufferViews"][v];
+      const std::size_t b = old["buffer"].get<std::size_t>(),
+                        offset = old.value("byteOffset", std::size_t(0));
+      const std::string_view bytes =
+          std::string_view(asset.buffers[b]).substr(offset, old["byteLength"].get<std::size_t>());
+      view_map[v] = add_view(bytes, offset, old);
+    }
+    accessor_map.assign(keep_accessor.size(), kNone);
+    for (std::size_t a = 0; a < keep_accessor.size(); ++a) {
+      if (!keep_accessor[a]) continue;
+      json acc = asset.doc["accessors"][a];
+      if (acc.contains("bufferView")) remap_view(acc["bufferView"]);
+      if (acc.contains("sparse"))
+        for (const char* part : {"indices", "values"}) remap_view(acc["sparse"][part]["bufferView"]);
+      accessors.push_back(std::move(acc));
+      accessor_map[a] = accessors.size() - 1;
+    }
+  }
+
+  std::size_t new_accessor(const VertexAttribute& shape, std::size_t count, bool bounds) {
+    json acc = {{"componentType", static_cast<int>(shape.component_type)},
+                {"count", count},
+                {"type", type_name(shape.components)}};
+    if (shape.normalized) acc["normalized"] = true;
+    if (bounds) {
+      std::vector<float> lo(shape.components, std::numeric_limits<float>::max()),
+          hi(shape.components, std::numeric_limits<float>::lowest());
+      for (std::size_t i = 0; i < count; ++i)
+        for (int k = 0; k < shape.components; ++k) {
+          lo[k] = std::min(lo[k], shape.at(i)[k]);
+          hi[k] = std::max(hi[k], shape.at(i)[k]);
+        }
+      acc["min"] = lo;
+      acc["max"] = hi;
+    }
+    accessors.push_back(std::move(acc));
+    return accessors.size() - 1;
+  }
+
+  std::size_t geometry_bytes = 0;
+
+  // Plain storage of an attribute in its component type (normalized values rounded as glTF §3.11
+  // maps them), rows padded to 4 bytes as vertex attributes must be.
+  std::size_t plain_view(const VertexAttribute& a, bool vertex_data) {
+    const int type = static_cast<int>(a.component_type);
+    const std::size_t size = type == 5120 || type == 5121 ? 1 : type == 5122 || type == 5123 ? 2 : 4;
+    const std::size_t row = size * a.components, stride = vertex_data ? (row + 3) / 4 * 4 : row;
+    std::string bytes(stride * a.count(), '\0');
+    for (std::size_t i = 0; i < a.count(); ++i)
+      for (int k = 0; k < a.components; ++k) {
+        const float v = a.at(i)[k];
+        char* p = &bytes[i * stride + k * size];
+        auto put = [&](auto x) { std::memcpy(p, &x, sizeof x); };
+        switch (type) {
+          case 5120:
+            put(static_cast<std::int8_t>(a.normalized ? std::lround(v * 127.0f) : std::lround(v)));
+            break;
+          case 5121:
+            put(static_cast<std::uint8_t>(a.normalized ? std::lround(v * 255.0f) : std::lround(v)));
+            break;
+          case 5122:
+            put(static_cast<std::int16_t>(a.normalized ? std::lround(v * 32767.0f) : std::lround(v)));
+            break;
+          case 5123:
+            put(static_cast<std::uint16_t>(a.normalized ? std::lround(v * 65535.0f) : std::lround(v)));
+            break;
+          case 5125:
+            put(static_cast<std::uint32_t>(std::llround(v)));
+            break;
+          default:
+            put(v);
+        }
+      }
+    json view = json::object();
+    if (vertex_data) {
+      if (stride != row) view["byteStride"] = stride;
+      view["target"] = 34962;
+    }
+    return add_view(bytes, 0, view);
+  }
+
+  void write_plain(json& prim, const PrimitiveGeometry& g) {
+    json attributes = json::object();
+    for (const VertexAttribute& attr : g.attributes) {
+      const std::size_t a = new_accessor(attr, attr.count(), attr.semantic == "POSITION");
+      accessors[a]["bufferView"] = plain_view(attr, true);
+      attributes[attr.semantic] = a;
+    }
+    VertexAttribute idx;
+    idx.components = 1;
+    idx.component_type = g.num_vertices() > 65535 ? ComponentType::Uint32 : ComponentType::Uint16;
+    idx.values.assign(g.indices.begin(), g.indices.end());
+    const std::size_t a = new_accessor(idx, g.indices.size(), false);
+    json view_target = plain_view(idx, false);
+    views[view_target.get<std::size_t>()]["target"] = 34963;
+    accessors[a]["bufferView"] = view_target;
+    prim["attributes"] = attributes;
+    prim["indices"] = a;
+    prim["mode"] = 4;
+    if (prim.contains("extensions")) {
+      prim["extensions"].erase("KHR_draco_mesh_compression");
+      if (prim["extensions"].empty()) prim.erase("extensions");
+    }
+  }
+
+  void rewrite_primitives() {
+    for_each_primitive([&](json& prim, const AssetPrimitive&, const DracoReplacement* r) {
+      if (!r) {
+        for (auto& item : prim["attributes"].items()) remap_accessor(item.value());
+        if (prim.contains("indices")) remap_accessor(prim["indices"]);
+        if (prim.contains("targets"))
+          for (json& t : prim["targets"])
+            if (t.is_object())
+              for (auto& item : t.items()) remap_accessor(item.value());
+        if (prim.contains("extensions") && prim["extensions"].contains("KHR_draco_mesh_compression"))
+          remap_view(prim["extensions"]["KHR_draco_mesh_compression"]["bufferView"]);
+        return;
+      }
+      const PrimitiveGeometry& g = *r->decoded;
+      if (r->stream.empty()) {
+        write_plain(prim, g);
+        return;
+      }
+      json attributes = json::object(), ids = json::object();
+      for (const VertexAttribute& attr : g.attributes)
+        attributes[attr.semantic] = new_accessor(attr, attr.count(), attr.semantic == "POSITION");
+      for (const auto& [semantic, id] : r->attribute_ids) ids[semantic] = id;
+      VertexAttribute index_shape;
+      index_shape.components = 1;
+      index_shape.component_type = g.num_vertices() > 65535 ? ComponentType::Uint32 : ComponentType::Uint16;
+      prim["attributes"] = attributes;
+      prim["indices"] = new_accessor(index_shape, g.indices.size(), false);
+      prim["mode"] = 4;  // strips and fans were triangulated
+      const std::size_t view =
+          add_view(std::string_view(reinterpret_cast<const char*>(r->stream.data()), r->stream.size()), 0,
+                   json::object());
+      geometry_bytes += r->stream.size();
+      prim["extensions"]["KHR_draco_mesh_compression"] = {{"bufferView", view}, {"attributes", ids}};
+    });
+  }
+
+  void remap_rest() {
+    if (out.contains("skins"))
+      for (json& s : out["skins"])
+        if (s.contains("inverseBindMatrices")) remap_accessor(s["inverseBindMatrices"]);
+    if (out.contains("animations"))
+      for (json& an : out["animations"])
+        if (an.contains("samplers"))
+          for (json& s : an["samplers"]) {
+            if (s.contains("input")) remap_accessor(s["input"]);
+            if (s.contains("output")) remap_accessor(s["output"]);
+          }
+    if (out.contains("nodes"))
+      for (json& n : out["nodes"])
+        if (n.contains("extensions") && n["extensions"].contains("EXT_mesh_gpu_instancing") &&
+            n["extensions"]["EXT_mesh_gpu_instancing"].contains("attributes"))
+          for (auto& item : n["extensions"]["EXT_mesh_gpu_instancing"]["attributes"].items())
+            remap_accessor(item.value());
+  }
+
+  // Images: the same bytes. A GLB carries every image in a buffer view; a .gltf keeps external files
+  // (written beside it) and data URIs as they were.
+  std::vector<std::pair<std::string, std::string>> place_images() {
+    std::vector<std::pair<std::string, std::string>> external;
+    if (!out.contains("images")) return external;
+    for (std::size_t i = 0; i < out["images"].size(); ++i) {
+      json& img = out["images"][i];
+      if (img.contains("bufferView")) {
+        remap_view(img["bufferView"]);
+        continue;
+      }
+      if (format == AssetFormat::Glb) {
+        img.erase("uri");
+        img["mimeType"] = asset.images[i].mime;
+        img["bufferView"] = add_view(asset.images[i].bytes, 0, json::object());
+      } else if (asset.images[i].external) {
+        external.emplace_back(img["uri"].get<std::string>(), asset.images[i].bytes);
+      }
+    }
+    return external;
+  }
+
+  // KHR_draco_mesh_compression is listed exactly when some primitive of the output uses it.
+  void set_extensions() {
+    bool used = false;
+    for_each_primitive([&](json& prim, const AssetPrimitive&, const DracoReplacement*) {
+      used =
+          used || (prim.contains("extensions") && prim["extensions"].contains("KHR_draco_mesh_compression"));
+    });
+    for (const char* key : {"extensionsUsed", "extensionsRequired"}) {
+      if (!used && !out.contains(key)) continue;
+      json& list = out[key];
+      if (!list.is_array()) list = json::array();
+      const auto at = std::find(list.begin(), list.end(), "KHR_draco_mesh_compression");
+      if (used && at == list.end()) list.push_back("KHR_draco_mesh_compression");
+      if (!used && at != list.end()) list.erase(at);
+      if (list.empty()) out.erase(key);
+    }
+  }
+};
+
+std::string glb_container(const std::string& json_text, const std::string& bin) {
+  std::string j = json_text;
+  while (j.size() % 4) j.push_back(' ');
+  std::string b = bin;
+  while (b.size() % 4) b.push_back('\0');
+  const std::uint64_t total = 12 + 8 + j.size() + (b.empty() ? 0 : 8 + b.size());
+  if (total > 0xffffffffu) throw MeshIoError("GLB would exceed 4 GiB");
+  std::string out;
+  out.reserve(total);
+  auto u32 = [&](std::uint32_t v) {
+    char c[4];
+    std::memcpy(c, &v, 4);
+    out.append(c, 4);
+  };
+  out.append("glTF", 4);
+  u32(2);
+  u32(static_cast<std::uint32_t>(total));
+  u32(static_cast<std::uint32_t>(j.size()));
+  u32(0x4E4F534Au);
+  out += j;
+  if (!b.empty()) {
+    u32(static_cast<std::uint32_t>(b.size()));
+    u32(0x004E4942u);
+    out += b;
+  }
+  return out;
+}
+
+}  // namespace
+
+AssetFormat asset_format_for(const std::string& path) {
+  const std::string ext = lower_extension(path);
+  if (ext == "glb") return AssetFormat::Glb;
+  if (ext == "gltf") return AssetFormat::Gltf;
+  throw MeshIoError(path + ": a glTF asset is written as .glb or .gltf, not '." + ext + "'");
+}
+
+std::size_t AssetFiles::total_bytes() const {
+  std::size_t total = 0;
+  for (const auto& f : files) total += f.second.size();
+  return total;
+}
+
+AssetFiles serialize_asset(const GltfAsset& asset, const AssetReplacements& replacements, AssetFormat format,
+                           const std::string& stem) {
+  if (replacements.size() != asset.primitives.size())
+    throw std::invalid_argument("serialize_asset: one replacement slot per primitive is needed");
+  Builder b{asset, replacements, format, asset.doc, {}, {}, {}, {}, {}};
+  b.mark();
+  b.copy_kept();
+  b.rewrite_primitives();
+  b.remap_rest();
+  const auto external = b.place_images();
+  b.set_extensions();
+
+  b.out.erase("accessors");
+  b.out.erase("bufferViews");
+  b.out.erase("buffers");
+  if (!b.accessors.empty()) b.out["accessors"] = b.accessors;
+  if (!b.views.empty()) b.out["bufferViews"] = b.views;
+  AssetFiles files;
+  files.geometry_bytes = b.geometry_bytes;
+  if (format == AssetFormat::Glb) {
+    if (!b.bin.empty()) b.out["buffers"] = json::array({{{"byteLength", b.bin.size()}}});
+    files.files.emplace_back(stem + ".glb", glb_container(b.out.dump(), b.bin));
+  } else {
+    const std::string bin_name = stem + ".bin";
+    if (!b.bin.empty()) b.out["buffers"] = json::array({{{"byteLength", b.bin.size()}, {"uri", bin_name}}});
+    files.files.emplace_back(stem + ".gltf", b.out.dump(1) + "\n");
+    if (!b.bin.empty()) files.files.emplace_back(bin_name, std::move(b.bin));
+    for (const auto& e : external) files.files.push_back(e);
+  }
+  return files;
+}
+
+std::size_t write_asset(const GltfAsset& asset, const AssetReplacements& replacements,
+                        const std::string& path) {
+  const std::filesystem::path target(path);
+  const AssetFiles files =
+      serialize_asset(asset, replacements, asset_format_for(path), target.stem().string());
+  const std::filesystem::path folder = target.parent_path();
+  std::vector<std::filesystem::path> written;
+  try {
+    // Companion files first and the .gltf/.glb last, so a reader never finds a document whose
+    // resources are missing.
+    for (std::size_t i = files.files.size(); i-- > 0;) {
+      const std::filesystem::path p = i == 0 ? target : folder / files.files[i].first;
+      if (i > 0 && !p.parent_path().empty()) std::filesystem::create_directories(p.parent_path());
+      const bool existed = std::filesystem::exists(p);
+      write_file_atomically(p.string(), files.files[i].second);
+      // A file that was there before (an image shared with the input's folder) is never removed.
+      if (!existed) written.push_back(p);
+    }
+  } catch (...) {
+    std::error_code ignored;
+    for (const auto& p : written) std::filesystem::remove(p, ignored);
+    throw;
+  }
+  return files.total_bytes();
+}
+
+}  // namespace jt

@@ -1,0 +1,48 @@
+// Writing a glTF asset back with only its tuned primitives changed: each replaced primitive becomes a
+// KHR_draco_mesh_compression stream carrying all its attributes; scenes, nodes, materials, textures,
+// images (same bytes), skins, animations, cameras, extras and every extension pass through; buffer
+// views and accessors nothing references any more are dropped, so the buffer is compacted.
+// Specification: glTF 2.0 (§3.6 buffers/accessors, §4.4 GLB) and KHR_draco_mesh_compression
+// (accessors keep count, componentType, type and POSITION min/max, and have no bufferView).
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "core/draco_primitive.h"
+#include "core/gltf_asset.h"
+
+namespace jt {
+
+// A tuned primitive's new geometry: a Draco stream, or (stream empty) plain accessors written from
+// `decoded` in each attribute's own component type.
+struct DracoReplacement {
+  std::vector<std::uint8_t> stream;            // the Draco bitstream; empty: write `decoded` uncompressed
+  DracoAttributeIds attribute_ids;             // semantic -> Draco unique id
+  const PrimitiveGeometry* decoded = nullptr;  // what the stream decodes to (counts, types, bounds)
+};
+
+// by_primitive[i] replaces asset.primitives[i] (nullptr keeps it as it is).
+using AssetReplacements = std::vector<const DracoReplacement*>;
+
+enum class AssetFormat { Glb, Gltf };
+AssetFormat asset_format_for(const std::string& path);  // by extension; throws MeshIoError otherwise
+
+// The files of the written asset, in memory: for Glb one file; for Gltf the .gltf first, then its
+// .bin and any external images (names relative to the output folder).
+struct AssetFiles {
+  std::vector<std::pair<std::string, std::string>> files;
+  std::size_t total_bytes() const;
+  std::size_t geometry_bytes = 0;  // bytes of the Draco streams written for replaced primitives
+};
+AssetFiles serialize_asset(const GltfAsset& asset, const AssetReplacements& replacements, AssetFormat format,
+                           const std::string& stem);
+
+// Writes next to `path` (each file through a temporary name and a rename; on failure nothing new is
+// left behind). Returns the bytes written, all files together.
+std::size_t write_asset(const GltfAsset& asset, const AssetReplacements& replacements,
+                        const std::string& path);
+
+}  // namespace jt

@@ -1,0 +1,288 @@
+// The glTF asset model and its writer: whole documents read (GLB, .gltf with external and data-URI
+// resources), written back with only the replaced primitives changed, and malformed documents
+// refused with one line naming the file.
+#include "core/gltf_asset.h"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <functional>
+#include <nlohmann/json.hpp>
+
+#include "core/file_bytes.h"
+#include "core/gltf_document.h"
+#include "core/gltf_writer.h"
+#include "core/mesh_io.h"
+#include "support/gltf_test_assets.h"
+#include "support/test_support.h"
+
+namespace {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+std::string glb_bytes(const json& doc, const std::string& bin) {
+  std::string j = doc.dump();
+  while (j.size() % 4) j += ' ';
+  std::string b = bin;
+  while (b.size() % 4) b += '\0';
+  std::string out = "glTF";
+  auto u32 = [&](std::uint32_t v) { out.append(reinterpret_cast<const char*>(&v), 4); };
+  u32(2);
+  u32(static_cast<std::uint32_t>(12 + 8 + j.size() + (b.empty() ? 0 : 8 + b.size())));
+  u32(static_cast<std::uint32_t>(j.size()));
+  out += "JSON" + j;
+  if (!b.empty()) {
+    u32(static_cast<std::uint32_t>(b.size()));
+    out += std::string("BIN\0", 4) + b;
+  }
+  return out;
+}
+
+// A copy of a GLB with its JSON changed by `mutate` (and its BIN chunk by `mutate_bin`).
+fs::path mutated(const fs::path& glb, const fs::path& out, const std::function<void(json&)>& mutate,
+                 const std::function<void(std::string&)>& mutate_bin = nullptr) {
+  const std::string bytes = jt::read_file_bytes(glb.string());
+  const jt::gltf::Container c = jt::gltf::split_glb(bytes, glb.string());
+  json doc = json::parse(c.json_text);
+  std::string bin(c.bin);
+  mutate(doc);
+  if (mutate_bin) mutate_bin(bin);
+  jt::write_file_atomically(out.string(), glb_bytes(doc, bin));
+  return out;
+}
+
+std::string error_of(const std::function<void()>& f) {
+  try {
+    f();
+  } catch (const jt::MeshIoError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+// Accessor `a` of `asset` as raw bytes (its elements, stride removed).
+std::string accessor_bytes(const jt::GltfAsset& asset, std::size_t a) {
+  const json& acc = asset.doc["accessors"][a];
+  const json& view = asset.doc["bufferViews"][acc["bufferView"].get<std::size_t>()];
+  const std::string& buffer = asset.buffers[view["buffer"].get<std::size_t>()];
+  return buffer.substr(view.value("byteOffset", std::size_t(0)) + acc.value("byteOffset", std::size_t(0)),
+                       view["byteLength"].get<std::size_t>() - acc.value("byteOffset", std::size_t(0)));
+}
+
+jt::GltfAsset round_trip(const jt::GltfAsset& in, jt::AssetFormat format, const fs::path& dir) {
+  const jt::AssetReplacements none(in.primitives.size(), nullptr);
+  const fs::path out = dir / (format == jt::AssetFormat::Glb ? "copy.glb" : "copy.gltf");
+  jt::write_asset(in, none, out.string());
+  return jt::read_gltf_asset(out.string());
+}
+
+TEST(GltfAsset, TexturedGridReadsWholeWithItsImage) {
+  jt::test::TempDir dir;
+  const auto a = jt::test::textured_grid(dir.path(), 4);
+  const jt::GltfAsset asset = jt::read_gltf_asset(a.path.string());
+  ASSERT_EQ(asset.primitives.size(), 1u);
+  const jt::AssetPrimitive& p = asset.primitives[0];
+  EXPECT_TRUE(p.tuned) << p.reason;
+  EXPECT_EQ(p.geometry.num_vertices(), 25u);
+  EXPECT_EQ(p.geometry.num_triangles(), 32u);
+  ASSERT_NE(p.geometry.find("TEXCOORD_0"), nullptr);
+  ASSERT_NE(p.geometry.find("NORMAL"), nullptr);
+  ASSERT_EQ(asset.images.size(), 1u);
+  EXPECT_EQ(asset.images[0].bytes, jt::test::checker_png());
+  EXPECT_EQ(asset.images[0].mime, "image/png");
+  EXPECT_EQ(asset.images[0].width, 64u);
+  EXPECT_EQ(asset.input_bytes, fs::file_size(a.path));
+  ASSERT_EQ(asset.instances.size(), 1u);
+}
+
+TEST(GltfAsset, WritingWithoutChangesKeepsEverythingButTheBufferLayout) {
+  jt::test::TempDir dir;
+  const auto a = jt::test::two_mesh_scene(dir.path());
+  const jt::GltfAsset in = jt::read_gltf_asset(a.path.string());
+  const jt::GltfAsset out = round_trip(in, jt::AssetFormat::Glb, dir.path());
+  for (const char* key :
+       {"asset", "scene", "scenes", "nodes", "cameras", "materials", "meshes", "extensionsUsed"})
+    EXPECT_EQ(out.doc.value(key, json()), in.doc.value(key, json())) << key;
+  EXPECT_EQ(out.doc["materials"][0]["extensions"]["EXT_jodtune_test_unknown"],
+            in.doc["materials"][0]["extensions"]["EXT_jodtune_test_unknown"]);
+  ASSERT_EQ(out.instances.size(), in.instances.size());
+  for (std::size_t i = 0; i < in.instances.size(); ++i)
+    EXPECT_TRUE(out.instances[i].world.isApprox(in.instances[i].world));
+  for (std::size_t i = 0; i < in.primitives.size(); ++i)
+    for (std::size_t k = 0; k < in.primitives[i].geometry.attributes.size(); ++k)
+      EXPECT_EQ(out.primitives[i].geometry.attributes[k].values,
+                in.primitives[i].geometry.attributes[k].values);
+}
+
+TEST(GltfAsset, SkinAnimationAndMorphTargetsPassThrough) {
+  jt::test::TempDir dir;
+  for (const auto& a : {jt::test::skinned_strip(dir.path()), jt::test::morph_primitive(dir.path())}) {
+    const jt::GltfAsset in = jt::read_gltf_asset(a.path.string());
+    const jt::GltfAsset out = round_trip(in, jt::AssetFormat::Glb, dir.path());
+    for (const char* key : {"skins", "animations", "nodes", "meshes"})
+      EXPECT_EQ(out.doc.value(key, json()), in.doc.value(key, json())) << a.path << " " << key;
+    // Accessors keep their indices here (nothing was replaced), and their bytes.
+    ASSERT_EQ(out.doc["accessors"].size(), in.doc["accessors"].size());
+    for (std::size_t k = 0; k < in.doc["accessors"].size(); ++k)
+      EXPECT_EQ(accessor_bytes(out, k), accessor_bytes(in, k)) << a.path << " accessor " << k;
+  }
+}
+
+TEST(GltfAsset, MorphTargetsArePrimitivesLeftAlone) {
+  jt::test::TempDir dir;
+  const jt::GltfAsset in = jt::read_gltf_asset(jt::test::morph_primitive(dir.path()).path.string());
+  ASSERT_EQ(in.primitives.size(), 1u);
+  EXPECT_FALSE(in.primitives[0].tuned);
+  EXPECT_NE(in.primitives[0].reason.find("morph target"), std::string::npos) << in.primitives[0].reason;
+  EXPECT_EQ(in.primitives[0].morph_targets, 1u);
+}
+
+TEST(GltfAsset, ReplacedPrimitiveIsWrittenAndTheOldBytesGo) {
+  jt::test::TempDir dir;
+  const jt::GltfAsset in = jt::read_gltf_asset(jt::test::textured_grid(dir.path(), 8).path.string());
+  // The grid replaced by its own geometry stored plainly, with one triangle fewer.
+  jt::PrimitiveGeometry smaller = in.primitives[0].geometry;
+  smaller.indices.resize(smaller.indices.size() - 3);
+  jt::DracoReplacement r;
+  r.decoded = &smaller;
+  const jt::AssetFiles files = jt::serialize_asset(in, {&r}, jt::AssetFormat::Glb, "x");
+  const jt::GltfAsset out = jt::parse_gltf_asset(files.files[0].second, "x.glb");
+  ASSERT_TRUE(out.primitives[0].tuned);
+  EXPECT_EQ(out.primitives[0].geometry.indices, smaller.indices);
+  EXPECT_EQ(out.images[0].bytes, in.images[0].bytes);
+  EXPECT_EQ(out.doc["materials"], in.doc["materials"]);
+  // Compacted: the old accessors are gone, so the buffer holds the new geometry and the image only.
+  EXPECT_EQ(out.doc["accessors"].size(), 4u);
+  EXPECT_LE(out.buffers[0].size(), in.buffers[0].size());
+}
+
+TEST(GltfAsset, GltfWithExternalFilesIsWrittenAsGltfBinAndImage) {
+  jt::test::TempDir dir;
+  const auto a = jt::test::external_gltf(dir.path() / "in");
+  const jt::GltfAsset in = jt::read_gltf_asset(a.path.string());
+  EXPECT_TRUE(in.images[0].external);
+  fs::create_directories(dir.path() / "out");
+  const std::size_t bytes =
+      jt::write_asset(in, jt::AssetReplacements(1, nullptr), (dir.path() / "out" / "copy.gltf").string());
+  EXPECT_TRUE(fs::exists(dir.path() / "out" / "copy.bin"));
+  EXPECT_TRUE(fs::exists(dir.path() / "out" / "texture.png"));
+  EXPECT_EQ(bytes, fs::file_size(dir.path() / "out" / "copy.gltf") +
+                       fs::file_size(dir.path() / "out" / "copy.bin") +
+                       fs::file_size(dir.path() / "out" / "texture.png"));
+  const jt::GltfAsset out = jt::read_gltf_asset((dir.path() / "out" / "copy.gltf").string());
+  EXPECT_EQ(out.images[0].bytes, in.images[0].bytes);
+  // The same asset as a GLB carries the image inside.
+  const jt::GltfAsset glb = round_trip(in, jt::AssetFormat::Glb, dir.path());
+  EXPECT_EQ(glb.images[0].bytes, in.images[0].bytes);
+  EXPECT_FALSE(glb.doc["images"][0].contains("uri"));
+}
+
+TEST(GltfAsset, DataUrisAndTextureTransformAreRead) {
+  jt::test::TempDir dir;
+  const jt::GltfAsset d = jt::read_gltf_asset(jt::test::data_uri_gltf(dir.path()).path.string());
+  EXPECT_EQ(d.images[0].bytes, jt::test::checker_png());
+  EXPECT_TRUE(d.primitives[0].tuned);
+  const jt::GltfAsset t = jt::read_gltf_asset(jt::test::texture_transform_material(dir.path()).path.string());
+  EXPECT_TRUE(t.primitives[0].tuned);
+  const jt::GltfAsset out = round_trip(t, jt::AssetFormat::Glb, dir.path());
+  EXPECT_EQ(out.doc["materials"], t.doc["materials"]);
+  EXPECT_EQ(out.doc["extensionsRequired"], t.doc["extensionsRequired"]);
+}
+
+TEST(GltfAsset, SharedAssetsReadAndRoundTrip) {
+  JT_REQUIRE_SHARED();
+  jt::test::TempDir dir;
+  for (const char* name : {"Duck.glb", "Avocado.glb", "CesiumMan.glb", "BoxTextured.glb"}) {
+    const fs::path path = jt::test::shared_dir() / "assets" / name;
+    if (!fs::exists(path)) GTEST_SKIP() << path << " is absent";
+    const jt::GltfAsset in = jt::read_gltf_asset(path.string());
+    for (const jt::AssetPrimitive& p : in.primitives) EXPECT_TRUE(p.tuned) << name << ": " << p.reason;
+    const jt::GltfAsset out = round_trip(in, jt::AssetFormat::Glb, dir.path());
+    EXPECT_EQ(out.doc["nodes"], in.doc["nodes"]) << name;
+    EXPECT_EQ(out.doc["materials"], in.doc["materials"]) << name;
+    ASSERT_EQ(out.images.size(), in.images.size());
+    for (std::size_t i = 0; i < in.images.size(); ++i)
+      EXPECT_EQ(out.images[i].bytes, in.images[i].bytes) << name;
+  }
+}
+
+// Every malformed document: MeshIoError, one line, naming the file and the fault.
+TEST(GltfAsset, BadInputIsRefusedWithOneLineNamingTheFile) {
+  jt::test::TempDir dir;
+  const fs::path grid = jt::test::textured_grid(dir.path(), 2).path;
+  struct Case {
+    const char* name;
+    std::function<void(json&)> mutate;
+    std::function<void(std::string&)> mutate_bin;
+    const char* expected;
+  };
+  const std::vector<Case> cases = {
+      {"truncated-bin", [](json&) {}, [](std::string& bin) { bin.resize(bin.size() / 2); }, "truncated"},
+      {"accessor-out-of-range", [](json& d) { d["accessors"][0]["count"] = 100000; }, nullptr, "accessor 0"},
+      {"view-out-of-range", [](json& d) { d["bufferViews"][0]["byteLength"] = 1 << 30; }, nullptr,
+       "bufferView 0"},
+      {"node-cycle",
+       [](json& d) {
+         d["nodes"].push_back({{"children", {2}}});
+         d["nodes"].push_back({{"children", {1}}});
+       },
+       nullptr, "cycle"},
+      {"two-parents",
+       [](json& d) {
+         d["nodes"].push_back({{"children", {0}}});
+         d["nodes"].push_back({{"children", {0}}});
+       },
+       nullptr, "two parents"},
+      {"skin-non-joint",
+       [](json& d) {
+         d["skins"] = {{{"joints", {7}}}};
+       },
+       nullptr, "skin 0"},
+      {"unknown-required-extension", [](json& d) { d["extensionsRequired"] = {"EXT_made_up"}; }, nullptr,
+       "EXT_made_up"},
+      {"meshopt", [](json& d) { d["extensionsRequired"] = {"EXT_meshopt_compression"}; }, nullptr,
+       "EXT_meshopt_compression"},
+      {"absolute-uri",
+       [](json& d) {
+         d["images"][0] = {{"uri", "/etc/passwd"}};
+       },
+       nullptr, "absolute"},
+      {"escaping-uri",
+       [](json& d) {
+         d["images"][0] = {{"uri", "../../x.png"}};
+       },
+       nullptr, "escapes"},
+      {"bad-base64",
+       [](json& d) {
+         d["images"][0] = {{"uri", "data:image/png;base64,iVBO*w0K"}};
+       },
+       nullptr, "base64"},
+      {"lying-image", [](json& d) { d["images"][0]["mimeType"] = "image/jpeg"; }, nullptr, "image 0"},
+      {"index-out-of-range", [](json& d) { d["accessors"][0]["count"] = 2; }, nullptr, "out of range"},
+  };
+  for (const Case& c : cases) {
+    const fs::path bad = mutated(grid, dir.file(std::string(c.name) + ".glb"), c.mutate, c.mutate_bin);
+    const std::string err = error_of([&] { jt::read_gltf_asset(bad.string()); });
+    EXPECT_NE(err.find(bad.string()), std::string::npos) << c.name << ": " << err;
+    EXPECT_NE(err.find(c.expected), std::string::npos) << c.name << ": " << err;
+    EXPECT_EQ(err.find('\n'), std::string::npos) << c.name << ": " << err;
+  }
+  // A .gltf whose external file is missing.
+  const auto ext = jt::test::external_gltf(dir.path() / "ext");
+  fs::remove(dir.path() / "ext" / "asset.bin");
+  const std::string err = error_of([&] { jt::read_gltf_asset(ext.path.string()); });
+  EXPECT_NE(err.find("asset.bin"), std::string::npos) << err;
+  EXPECT_NE(err.find(ext.path.string()), std::string::npos) << err;
+}
+
+TEST(GltfAsset, JointsMustNameJointsOfTheSkin) {
+  jt::test::TempDir dir;
+  const fs::path strip = jt::test::skinned_strip(dir.path()).path;
+  // Two joints instead of three: the strip's JOINTS_0 values name joint 2.
+  const fs::path bad = mutated(strip, dir.file("bad.glb"), [](json& d) { d["skins"][0]["joints"] = {1, 2}; });
+  const std::string err = error_of([&] { jt::read_gltf_asset(bad.string()); });
+  EXPECT_NE(err.find("is not a joint of skin 0"), std::string::npos) << err;
+}
+
+}  // namespace

@@ -1,0 +1,233 @@
+#include "tuner/asset_candidates.h"
+
+#include <algorithm>
+#include <limits>
+
+#include "core/gltf_accessors.h"
+#include "core/gltf_writer.h"
+#include "core/mesh_readers.h"
+#include "core/primitive_weld.h"
+
+namespace jt::tuner {
+
+namespace {
+
+constexpr std::size_t kInput = std::numeric_limits<std::size_t>::max();
+
+bool has_prefix(const VertexAttribute& a, const char* prefix) { return a.semantic.rfind(prefix, 0) == 0; }
+
+// Bytes a primitive's geometry takes stored plainly: each attribute in its own component type
+// (rows padded to 4 bytes, as glTF requires for vertex attributes), indices as 16 or 32 bits.
+std::size_t plain_bytes(const PrimitiveGeometry& g) {
+  std::size_t total = 0;
+  for (const VertexAttribute& a : g.attributes) {
+    const std::size_t row =
+        std::size_t(gltf::component_size(static_cast<int>(a.component_type))) * a.components;
+    total += (row + 3) / 4 * 4 * a.count();
+  }
+  total += g.indices.size() * (g.num_vertices() > 65535 ? 4 : 2);
+  return total;
+}
+
+}  // namespace
+
+codecs::PrimitiveBits primitive_bits(const codecs::EncodeOptions& o) {
+  codecs::PrimitiveBits bits;
+  bits.position = o.qp;
+  bits.normal = o.qn;
+  bits.texcoord = o.qt;
+  bits.color = o.qc;
+  bits.speed = o.speed;
+  return bits;
+}
+
+AssetSource::AssetSource(std::shared_ptr<const GltfAsset> asset) : asset_(std::move(asset)) {
+  inputs_.resize(asset_->primitives.size());
+  for (std::size_t i = 0; i < inputs_.size(); ++i)
+    if (asset_->primitives[i].tuned) inputs_[i] = merge_identical_vertices(asset_->primitives[i].geometry);
+  chains_.resize(inputs_.size());
+}
+
+const PrimitiveGeometry& AssetSource::geometry(std::size_t i, std::size_t level) const {
+  if (level == kInput || chains_[i].empty()) return inputs_[i];
+  return chains_[i][std::min(level, chains_[i].size() - 1)].geometry;
+}
+
+const std::vector<lod::LodLevel>& AssetSource::build_levels(const std::vector<double>& ratios,
+                                                            const lod::SimplifyOptions& options) {
+  const auto& prims = asset_->primitives;
+  chains_.assign(prims.size(), {});
+  for (std::size_t i = 0; i < prims.size(); ++i)
+    if (prims[i].tuned) chains_[i] = lod::simplify_primitive_chain(inputs_[i], ratios, options);
+
+  std::vector<double> sorted = ratios;
+  std::sort(sorted.rbegin(), sorted.rend());
+  levels_.clear();
+  for (std::size_t l = 0; l < sorted.size(); ++l) {
+    lod::LodLevel level;
+    level.ratio = sorted[l];
+    level.reached_target = true;
+    for (std::size_t i = 0; i < prims.size(); ++i) {
+      if (chains_[i].empty()) continue;
+      const lod::PrimitiveLevel& p = chains_[i][std::min(l, chains_[i].size() - 1)];
+      level.target_faces += lod::target_face_count(inputs_[i].num_triangles(), sorted[l]);
+      level.max_quadric_error = std::max(level.max_quadric_error, p.max_quadric_error);
+      if (l >= chains_[i].size() || !p.reached_target) {
+        level.reached_target = false;
+        if (level.limit_reason.empty())
+          level.limit_reason =
+              p.limit_reason.empty() ? "a primitive could not be simplified further" : p.limit_reason;
+      }
+    }
+    level.mesh =
+        asset_world_mesh(*asset_, [&](std::size_t i) -> const PrimitiveGeometry& { return geometry(i, l); });
+    CleanReport report;
+    clean_mesh(level.mesh, asset_->name, report);
+    level.faces = level.mesh.num_faces();
+    // The chain ends at the first level that is no smaller than the one before it.
+    if (!levels_.empty() && level.faces >= levels_.back().faces) break;
+    levels_.push_back(std::move(level));
+  }
+  return levels_;
+}
+
+std::vector<codecs::EncodedPrimitive> AssetSource::encode_all(std::size_t level,
+                                                              const codecs::EncodeOptions& options) const {
+  std::vector<codecs::EncodedPrimitive> out(asset_->primitives.size());
+  const codecs::PrimitiveBits bits = primitive_bits(options);
+  for (std::size_t i = 0; i < out.size(); ++i)
+    if (asset_->primitives[i].tuned) out[i] = codecs::encode_primitive(geometry(i, level), bits);
+  return out;
+}
+
+codecs::Encoded AssetSource::encode_at(std::size_t level, const codecs::EncodeOptions& options) const {
+  const std::vector<codecs::EncodedPrimitive> prims = encode_all(level, options);
+  codecs::Encoded out;
+  out.qp = options.qp;
+  std::vector<DracoReplacement> replacements(prims.size());
+  AssetReplacements slots(prims.size(), nullptr);
+  for (std::size_t i = 0; i < prims.size(); ++i) {
+    if (!asset_->primitives[i].tuned) continue;
+    replacements[i] = {prims[i].stream, prims[i].attribute_ids, &prims[i].decoded};
+    slots[i] = &replacements[i];
+    out.drc_bytes += prims[i].stream.size();
+    out.encode_seconds += prims[i].encode_seconds;
+    out.decode_seconds += prims[i].decode_seconds;
+  }
+  out.glb_bytes = serialize_asset(*asset_, slots, AssetFormat::Glb, "candidate").total_bytes();
+  out.decoded =
+      asset_world_mesh(*asset_, [&](std::size_t i) -> const PrimitiveGeometry& { return prims[i].decoded; });
+  CleanReport report;
+  clean_mesh(out.decoded, asset_->name + " (candidate)", report);
+  out.collapsed_faces = report.dropped_degenerate_faces;
+  out.collapsed_vertices = report.dropped_unreferenced_vertices;
+  return out;
+}
+
+codecs::Encoded AssetSource::encode(std::size_t level, const codecs::EncodeOptions& options) const {
+  return encode_at(level, options);
+}
+
+codecs::Encoded AssetSource::encode_input(const codecs::EncodeOptions& options) const {
+  return encode_at(kInput, options);
+}
+
+std::size_t AssetSource::write(std::size_t level, const codecs::EncodeOptions& options,
+                               const std::string& path) const {
+  const std::vector<codecs::EncodedPrimitive> prims = encode_all(level, options);
+  std::vector<DracoReplacement> replacements(prims.size());
+  AssetReplacements slots(prims.size(), nullptr);
+  for (std::size_t i = 0; i < prims.size(); ++i) {
+    if (!asset_->primitives[i].tuned) continue;
+    replacements[i] = {prims[i].stream, prims[i].attribute_ids, &prims[i].decoded};
+    slots[i] = &replacements[i];
+  }
+  return write_asset(*asset_, slots, path);
+}
+
+std::size_t AssetSource::write_uncompressed(std::size_t level, const std::string& path) const {
+  std::vector<DracoReplacement> replacements(asset_->primitives.size());
+  return write_asset(*asset_, uncompressed_slots(level, replacements), path);
+}
+
+std::size_t AssetSource::uncompressed_level_bytes(std::size_t level) const {
+  std::vector<DracoReplacement> replacements(asset_->primitives.size());
+  return serialize_asset(*asset_, uncompressed_slots(level, replacements), AssetFormat::Glb, "level")
+      .total_bytes();
+}
+
+AssetReplacements AssetSource::uncompressed_slots(std::size_t level,
+                                                  std::vector<DracoReplacement>& storage) const {
+  AssetReplacements slots(asset_->primitives.size(), nullptr);
+  for (std::size_t i = 0; i < slots.size(); ++i) {
+    if (!asset_->primitives[i].tuned) continue;
+    storage[i].decoded = &geometry(i, level);
+    slots[i] = &storage[i];
+  }
+  return slots;
+}
+
+std::size_t AssetSource::uncompressed_bytes() const {
+  std::size_t total = asset_->input_bytes;
+  for (const AssetPrimitive& p : asset_->primitives) {
+    if (!p.tuned) continue;
+    total += plain_bytes(p.geometry);
+  }
+  return total - std::min(total, asset_->tuned_geometry_bytes());
+}
+
+std::size_t AssetSource::uncompressed_geometry_bytes() const {
+  std::size_t total = 0;
+  for (const AssetPrimitive& p : asset_->primitives)
+    total += p.tuned ? plain_bytes(p.geometry) : p.geometry_bytes;
+  return total;
+}
+
+AssetOutcome AssetSource::describe(std::size_t level, const codecs::EncodeOptions& options) const {
+  const std::vector<codecs::EncodedPrimitive> prims = encode_all(level, options);
+  AssetOutcome out;
+  out.input_bytes = asset_->input_bytes;
+  out.image_bytes = asset_->image_bytes();
+  std::vector<DracoReplacement> replacements(prims.size());
+  AssetReplacements slots(prims.size(), nullptr);
+  const nlohmann::json& meshes = asset_->doc["meshes"];
+  for (std::size_t i = 0; i < prims.size(); ++i) {
+    const AssetPrimitive& p = asset_->primitives[i];
+    PrimitiveOutcome o;
+    o.mesh = p.mesh;
+    o.primitive = p.primitive;
+    if (meshes[p.mesh].contains("name") && meshes[p.mesh]["name"].is_string())
+      o.name = meshes[p.mesh]["name"];
+    o.tuned = p.tuned;
+    o.reason = p.reason;
+    o.bytes_in = p.geometry_bytes;
+    if (p.tuned) {
+      replacements[i] = {prims[i].stream, prims[i].attribute_ids, &prims[i].decoded};
+      slots[i] = &replacements[i];
+      o.faces_in = p.geometry.num_triangles();
+      o.vertices_in = p.geometry.num_vertices();
+      o.faces_out = prims[i].decoded.num_triangles();
+      o.vertices_out = prims[i].decoded.num_vertices();
+      o.bytes_out = prims[i].stream.size();
+      o.qp = options.qp;
+      for (const VertexAttribute& a : p.geometry.attributes) {
+        if (a.semantic == "NORMAL") o.qn = options.qn;
+        if (has_prefix(a, "TEXCOORD_")) o.qt = options.qt;
+        if (has_prefix(a, "COLOR_")) o.qc = options.qc;
+      }
+    } else {
+      o.bytes_out = p.geometry_bytes;
+    }
+    out.geometry_bytes_out += o.bytes_out;
+    out.primitives.push_back(std::move(o));
+  }
+  out.geometry_bytes_in = out.geometry_bytes_out;
+  for (const PrimitiveOutcome& p : out.primitives)
+    if (p.tuned) out.geometry_bytes_in -= p.bytes_out;
+  out.geometry_bytes_in += asset_->tuned_geometry_bytes();
+  out.output_bytes = serialize_asset(*asset_, slots, AssetFormat::Glb, "candidate").total_bytes();
+  out.other_bytes = out.output_bytes - std::min(out.output_bytes, out.image_bytes + out.geometry_bytes_out);
+  return out;
+}
+
+}  // namespace jt::tuner

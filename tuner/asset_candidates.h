@@ -1,0 +1,77 @@
+// Candidates of a glTF asset: every tuned primitive is simplified on its own (lod/simplify_primitive.h,
+// its attributes kept whole) and encoded as a KHR_draco_mesh_compression stream with all its
+// attributes; the candidate is the whole asset written back (core/gltf_writer.h), so its bytes are
+// the file's bytes, images and all. The metrics see the world-space triangles of every instance of
+// every tuned primitive, merged as the reader merges them, so scoring a candidate and reading the
+// written file give the same geometry.
+#pragma once
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "codecs/draco_primitive_codec.h"
+#include "core/gltf_asset.h"
+#include "core/gltf_writer.h"
+#include "lod/simplify_primitive.h"
+#include "tuner/candidate_source.h"
+
+namespace jt::tuner {
+
+// One primitive of a candidate, for the report.
+struct PrimitiveOutcome {
+  std::size_t mesh = 0, primitive = 0;
+  std::string name;  // the mesh's name, when it has one
+  bool tuned = false;
+  std::string reason;  // why not tuned
+  std::size_t faces_in = 0, faces_out = 0, vertices_in = 0, vertices_out = 0;
+  int qp = 0, qn = 0, qt = 0, qc = 0;  // 0 where the primitive has no such attribute (or is not tuned)
+  std::size_t bytes_in = 0, bytes_out = 0;
+};
+
+struct AssetOutcome {
+  std::size_t input_bytes = 0, output_bytes = 0, image_bytes = 0;
+  std::size_t geometry_bytes_in = 0, geometry_bytes_out = 0, other_bytes = 0;
+  std::vector<PrimitiveOutcome> primitives;
+};
+
+codecs::PrimitiveBits primitive_bits(const codecs::EncodeOptions& options);
+
+class AssetSource : public CandidateSource {
+ public:
+  explicit AssetSource(std::shared_ptr<const GltfAsset> asset);
+
+  const std::vector<lod::LodLevel>& build_levels(const std::vector<double>& ratios,
+                                                 const lod::SimplifyOptions& options) override;
+  codecs::Encoded encode(std::size_t level, const codecs::EncodeOptions& options) const override;
+  codecs::Encoded encode_input(const codecs::EncodeOptions& options) const override;
+  std::size_t write(std::size_t level, const codecs::EncodeOptions& options,
+                    const std::string& path) const override;
+  std::size_t uncompressed_bytes() const override;
+  std::size_t uncompressed_geometry_bytes() const override;
+
+  // The level with its geometry uncompressed (plain accessors in each attribute's own type), for
+  // `simplify`; returns the bytes written.
+  std::size_t write_uncompressed(std::size_t level, const std::string& path) const override;
+  std::size_t uncompressed_level_bytes(std::size_t level) const override;
+  // What the candidate does to each primitive and to the file's bytes. `level` SIZE_MAX is the input.
+  AssetOutcome describe(std::size_t level, const codecs::EncodeOptions& options) const;
+  const GltfAsset& asset() const { return *asset_; }
+
+ private:
+  // The geometry of primitive i at `level` (SIZE_MAX: the input).
+  const PrimitiveGeometry& geometry(std::size_t i, std::size_t level) const;
+  AssetReplacements uncompressed_slots(std::size_t level, std::vector<DracoReplacement>& storage) const;
+  std::vector<codecs::EncodedPrimitive> encode_all(std::size_t level,
+                                                   const codecs::EncodeOptions& options) const;
+  codecs::Encoded encode_at(std::size_t level, const codecs::EncodeOptions& options) const;
+
+  std::shared_ptr<const GltfAsset> asset_;
+  // Each tuned primitive with identical vertices merged (core/primitive_weld.h): the input the
+  // levels and encodings start from. Empty for primitives that are not tuned.
+  std::vector<PrimitiveGeometry> inputs_;
+  std::vector<std::vector<lod::PrimitiveLevel>> chains_;  // per primitive (empty for untuned ones)
+  std::vector<lod::LodLevel> levels_;
+};
+
+}  // namespace jt::tuner

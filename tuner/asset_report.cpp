@@ -1,0 +1,59 @@
+#include "tuner/asset_report.h"
+
+#include <cstdio>
+#include <sstream>
+
+namespace jt::tuner {
+
+namespace {
+nlohmann::json bits_or_null(int bits) { return bits ? nlohmann::json(bits) : nlohmann::json(nullptr); }
+
+double saved_percent(std::size_t before, std::size_t after) {
+  return before ? 100.0 * (double(before) - double(after)) / double(before) : 0.0;
+}
+}  // namespace
+
+nlohmann::json asset_json(const AssetOutcome& o) {
+  nlohmann::json prims = nlohmann::json::array();
+  for (const PrimitiveOutcome& p : o.primitives)
+    prims.push_back({{"mesh", p.mesh},
+                     {"primitive", p.primitive},
+                     {"name", p.name},
+                     {"tuned", p.tuned},
+                     {"reason", p.tuned ? nlohmann::json(nullptr) : nlohmann::json(p.reason)},
+                     {"faces_in", p.faces_in},
+                     {"faces_out", p.faces_out},
+                     {"vertices_in", p.vertices_in},
+                     {"vertices_out", p.vertices_out},
+                     {"qp", bits_or_null(p.qp)},
+                     {"qn", bits_or_null(p.qn)},
+                     {"qt", bits_or_null(p.qt)},
+                     {"qc", bits_or_null(p.qc)},
+                     {"bytes_in", p.bytes_in},
+                     {"bytes_out", p.bytes_out}});
+  return {{"input_bytes", o.input_bytes},
+          {"output_bytes", o.output_bytes},
+          {"image_bytes", o.image_bytes},
+          {"geometry_bytes_in", o.geometry_bytes_in},
+          {"geometry_bytes_out", o.geometry_bytes_out},
+          {"other_bytes", o.other_bytes},
+          {"primitives", prims}};
+}
+
+std::string asset_summary(const AssetOutcome& o) {
+  std::ostringstream out;
+  char buf[256];
+  std::snprintf(buf, sizeof buf,
+                "asset: file %zu -> %zu bytes (%.1f%% saved); geometry %zu -> %zu bytes (%.1f%% saved); "
+                "images %zu bytes kept\n",
+                o.input_bytes, o.output_bytes, saved_percent(o.input_bytes, o.output_bytes),
+                o.geometry_bytes_in, o.geometry_bytes_out,
+                saved_percent(o.geometry_bytes_in, o.geometry_bytes_out), o.image_bytes);
+  out << buf;
+  for (const PrimitiveOutcome& p : o.primitives)
+    if (!p.tuned)
+      out << "  mesh " << p.mesh << " primitive " << p.primitive << " kept as it was: " << p.reason << "\n";
+  return out.str();
+}
+
+}  // namespace jt::tuner

@@ -1,0 +1,20 @@
+// The "asset" part of tune's report: what the chosen file does to the input file's bytes and to each
+// primitive.
+#pragma once
+
+#include <nlohmann/json.hpp>
+#include <string>
+
+#include "tuner/asset_candidates.h"
+
+namespace jt::tuner {
+
+// {input_bytes, output_bytes, image_bytes, geometry_bytes_in, geometry_bytes_out, other_bytes,
+//  primitives:[{mesh, primitive, name, tuned, reason, faces_in, faces_out, vertices_in, vertices_out,
+//  qp, qn, qt, qc, bytes_in, bytes_out}]}
+nlohmann::json asset_json(const AssetOutcome& outcome);
+// Lines for the printed summary: whole-file bytes before and after, geometry alone, and every
+// primitive left as it was with its reason.
+std::string asset_summary(const AssetOutcome& outcome);
+
+}  // namespace jt::tuner

@@ -1,0 +1,37 @@
+#include "tuner/tune_input.h"
+
+#include "core/file_bytes.h"
+#include "core/mesh_readers.h"
+#include "tuner/asset_candidates.h"
+
+namespace jt::tuner {
+
+std::unique_ptr<CandidateSource> TuneInput::source() const {
+  if (!asset) return nullptr;
+  return std::make_unique<AssetSource>(asset);
+}
+
+TuneInput load_tune_input(const std::string& path) {
+  const std::string ext = lower_extension(path);
+  TuneInput in;
+  if (ext != "glb" && ext != "gltf") {
+    in.loaded = load_mesh(path);
+    return in;
+  }
+  auto asset = std::make_shared<GltfAsset>(read_gltf_asset(path));
+  in.loaded.format = ext;
+  in.loaded.mesh = asset_world_mesh(*asset);
+  clean_mesh(in.loaded.mesh, path, in.loaded.clean);
+  in.asset = std::move(asset);
+  return in;
+}
+
+void check_output_kind(const TuneInput& input, const std::string& path) {
+  if (!input.asset) return;
+  const std::string ext = lower_extension(path);
+  if (ext != "glb" && ext != "gltf")
+    throw std::runtime_error(path + ": a glTF input is written as a glTF asset (.glb or .gltf), not '." +
+                             ext + "'");
+}
+
+}  // namespace jt::tuner

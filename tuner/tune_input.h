@@ -1,0 +1,28 @@
+// What a tuning command reads: any mesh file, and for glTF the whole asset, so the candidates are
+// written back as assets (tuner/asset_candidates.h) instead of as bare meshes.
+#pragma once
+
+#include <memory>
+#include <string>
+
+#include "core/gltf_asset.h"
+#include "core/mesh_io.h"
+#include "tuner/candidate_source.h"
+
+namespace jt::tuner {
+
+struct TuneInput {
+  LoadedMesh loaded;                       // what the metrics compare against
+  std::shared_ptr<const GltfAsset> asset;  // set for .glb and .gltf
+  // A fresh candidate source for one run (the asset's, or nullptr: the bare mesh's).
+  std::unique_ptr<CandidateSource> source() const;
+};
+
+// Throws MeshIoError naming the file.
+TuneInput load_tune_input(const std::string& path);
+
+// Whether `path` (an output) can hold what `input` writes: glTF assets go to .glb or .gltf.
+// Throws std::runtime_error naming the path otherwise.
+void check_output_kind(const TuneInput& input, const std::string& path);
+
+}  // namespace jt::tuner
