@@ -41,16 +41,21 @@ endif()
 # The glTF checks written in JavaScript (tests/web/*.mjs, node's own test runner, tools/web): the
 # Khronos validator and three.js renders in headless Chromium. tests/web has no .cpp, so the loop
 # above makes no GoogleTest program of it. Without node the test is still there, and fails.
+# The project's own glTF test assets as files, for the node tests of what jodtune writes.
+add_executable(make_test_assets make_test_assets.cpp)
+target_link_libraries(make_test_assets PRIVATE jodtune_test_support)
 find_program(NODE node)
-if(NODE)
-  add_test(NAME web_shared_assets
-    COMMAND ${NODE} --test ${CMAKE_CURRENT_SOURCE_DIR}/web/shared_assets.test.mjs
-    WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
-  set_tests_properties(web_shared_assets PROPERTIES
-    TIMEOUT 600
-    ENVIRONMENT "JODTUNE_BINARY=$<TARGET_FILE:jodtune>")
-else()
-  add_test(NAME web_shared_assets
-    COMMAND ${CMAKE_COMMAND} -E echo "web_shared_assets: node not found; run tools/web/install.sh")
-  set_tests_properties(web_shared_assets PROPERTIES FAIL_REGULAR_EXPRESSION "node not found")
-endif()
+foreach(web_test shared_assets jodtune_assets)
+  if(NODE)
+    add_test(NAME web_${web_test}
+      COMMAND ${NODE} --test ${CMAKE_CURRENT_SOURCE_DIR}/web/${web_test}.test.mjs
+      WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+    set_tests_properties(web_${web_test} PROPERTIES
+      TIMEOUT 900
+      ENVIRONMENT "JODTUNE_BINARY=$<TARGET_FILE:jodtune>;JODTUNE_MAKE_TEST_ASSETS=$<TARGET_FILE:make_test_assets>")
+  else()
+    add_test(NAME web_${web_test}
+      COMMAND ${CMAKE_COMMAND} -E echo "web_${web_test}: node not found; run tools/web/install.sh")
+    set_tests_properties(web_${web_test} PROPERTIES FAIL_REGULAR_EXPRESSION "node not found")
+  endif()
+endforeach()

@@ -259,7 +259,12 @@ TEST(GltfAsset, BadInputIsRefusedWithOneLineNamingTheFile) {
        },
        nullptr, "base64"},
       {"lying-image", [](json& d) { d["images"][0]["mimeType"] = "image/jpeg"; }, nullptr, "image 0"},
-      {"index-out-of-range", [](json& d) { d["accessors"][0]["count"] = 2; }, nullptr, "out of range"},
+      {"index-out-of-range",
+       [](json& d) {
+         for (const auto& item : d["meshes"][0]["primitives"][0]["attributes"].items())
+           d["accessors"][item.value().get<std::size_t>()]["count"] = 2;
+       },
+       nullptr, "out of range"},
   };
   for (const Case& c : cases) {
     const fs::path bad = mutated(grid, dir.file(std::string(c.name) + ".glb"), c.mutate, c.mutate_bin);

@@ -118,6 +118,7 @@ GltfAsset write_glb(Builder& b, const fs::path& path) {
   put_le32(out, static_cast<std::uint32_t>(bin.size()));
   out += std::string("BIN\0", 4);
   out += bin;
+  fs::create_directories(path.parent_path());
   jt::write_file_atomically(path.string(), out);
   return {path, {path}};
 }
@@ -392,6 +393,7 @@ GltfAsset external_gltf(const fs::path& dir) {
   const std::string& bin = b.finished_bin();
   b.doc()["buffers"] = json::array({{{"uri", "asset.bin"}, {"byteLength", bin.size()}}});
   const fs::path gltf = dir / "asset.gltf", bin_path = dir / "asset.bin", png = dir / "texture.png";
+  fs::create_directories(dir);
   jt::write_file_atomically(bin_path.string(), bin);
   jt::write_file_atomically(png.string(), checker_png());
   jt::write_file_atomically(gltf.string(), b.doc().dump(2));
@@ -405,6 +407,7 @@ GltfAsset data_uri_gltf(const fs::path& dir) {
   b.doc()["buffers"] = json::array(
       {{{"uri", "data:application/octet-stream;base64," + base64(bin)}, {"byteLength", bin.size()}}});
   const fs::path gltf = dir / "data_uri.gltf";
+  fs::create_directories(dir);
   jt::write_file_atomically(gltf.string(), b.doc().dump(2));
   return {gltf, {gltf}};
 }

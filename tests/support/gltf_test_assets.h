@@ -17,6 +17,7 @@
 
 namespace jt::test {
 
+// Every writer below creates `dir` when it is missing.
 struct GltfAsset {
   std::filesystem::path path;                // the .glb or .gltf to open
   std::vector<std::filesystem::path> files;  // every file written, `path` first

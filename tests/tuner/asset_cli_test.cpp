@@ -30,11 +30,44 @@ std::size_t files_bytes(const fs::path& dir) {
   return total;
 }
 
+// An accessor as what it holds (its description without its place, and its bytes), so documents
+// whose accessors were renumbered by compaction compare by content.
+json accessor_content(const jt::GltfAsset& asset, std::size_t a) {
+  json acc = asset.doc["accessors"][a];
+  const json& view = asset.doc["bufferViews"][acc["bufferView"].get<std::size_t>()];
+  const std::string& buffer = asset.buffers[view["buffer"].get<std::size_t>()];
+  const std::size_t offset = acc.value("byteOffset", std::size_t(0));
+  const std::string bytes = buffer.substr(view.value("byteOffset", std::size_t(0)) + offset,
+                                          view["byteLength"].get<std::size_t>() - offset);
+  acc.erase("bufferView");
+  acc.erase("byteOffset");
+  acc["bytes"] = std::vector<std::uint8_t>(bytes.begin(), bytes.end());
+  return acc;
+}
+
+// Skins and animations with their accessor references replaced by the accessors' content.
+json resolved(const jt::GltfAsset& asset, const char* key) {
+  json list = asset.doc.value(key, json());
+  if (!list.is_array()) return list;
+  for (json& item : list) {
+    if (item.contains("inverseBindMatrices"))
+      item["inverseBindMatrices"] = accessor_content(asset, item["inverseBindMatrices"].get<std::size_t>());
+    if (item.contains("samplers"))
+      for (json& s : item["samplers"]) {
+        s["input"] = accessor_content(asset, s["input"].get<std::size_t>());
+        s["output"] = accessor_content(asset, s["output"].get<std::size_t>());
+      }
+  }
+  return list;
+}
+
 // What must come out as it went in, whatever was tuned.
 void expect_kept(const jt::GltfAsset& in, const jt::GltfAsset& out, const std::string& what) {
-  for (const char* key : {"asset", "scene", "scenes", "nodes", "cameras", "materials", "textures", "samplers",
-                          "skins", "animations"})
+  for (const char* key :
+       {"asset", "scene", "scenes", "nodes", "cameras", "materials", "textures", "samplers"})
     EXPECT_EQ(out.doc.value(key, json()), in.doc.value(key, json())) << what << ": " << key;
+  for (const char* key : {"skins", "animations"})
+    EXPECT_EQ(resolved(out, key), resolved(in, key)) << what << ": " << key;
   ASSERT_EQ(out.images.size(), in.images.size()) << what;
   for (std::size_t i = 0; i < in.images.size(); ++i)
     EXPECT_EQ(out.images[i].bytes, in.images[i].bytes) << what;

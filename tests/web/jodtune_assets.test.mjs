@@ -1,0 +1,95 @@
+// What jodtune writes from glTF assets, checked by the Khronos validator and rendered by three.js
+// against the original from the same camera: the project's own test assets (written by
+// make_test_assets) and, when present, ../shared/assets. A Draco qp 16 copy (jodtune encode) and
+// the tuner's choice (jodtune tune) must validate with 0 errors, stay textured where the original
+// is, and differ from the original on at most 2% of the covered pixels by more than 32/255.
+import test from 'node:test';
+import assert from 'node:assert/strict';
+import fs from 'node:fs';
+import os from 'node:os';
+import path from 'node:path';
+import { jodtune, missingWebTools, render, run, sharedAssets, validate } from './lib.mjs';
+
+const tmp = fs.mkdtempSync(path.join(os.tmpdir(), 'jodtune-assets-test-'));
+test.after(() => fs.rmSync(tmp, { recursive: true, force: true }));
+
+const kMaxDiffering = 0.02;
+
+function requireTools() {
+  const why = missingWebTools();
+  assert.equal(why, null, why ?? '');
+}
+
+async function ownAssets() {
+  const maker = process.env.JODTUNE_MAKE_TEST_ASSETS;
+  assert.ok(maker && fs.existsSync(maker), `make_test_assets not found (${maker}): build the tests first`);
+  const r = await run(maker, [path.join(tmp, 'own')]);
+  assert.equal(r.code, 0, r.stderr);
+  return r.stdout.trim().split('\n');
+}
+
+// Encodes at qp 16 and tunes `input`; returns the written files, after checking both commands.
+async function writeCopies(input, outDir) {
+  const ext = path.extname(input);
+  const stem = path.basename(input, ext);
+  // One folder each: a .gltf output writes its .bin and images beside it.
+  for (const sub of ['qp16', 'tuned']) fs.mkdirSync(path.join(outDir, sub), { recursive: true });
+  const encoded = path.join(outDir, 'qp16', `${stem}${ext}`);
+  const tuned = path.join(outDir, 'tuned', `${stem}${ext}`);
+  const e = await jodtune(['encode', input, '--qp', '16', '--out', encoded, '--json']);
+  assert.equal(e.code, 0, `encode ${input}: ${e.stderr}`);
+  const t = await jodtune(['tune', input, '--out', tuned, '--best-effort', '--quiet', '--json']);
+  assert.equal(t.code, 0, `tune ${input}: ${t.stderr}`);
+  const report = JSON.parse(t.stdout);
+  const written = fs.readdirSync(path.join(outDir, 'tuned'), { recursive: true });
+  const bytes = written.reduce((sum, f) => sum + fs.statSync(path.join(outDir, 'tuned', f)).size, 0);
+  assert.equal(report.asset.output_bytes, bytes, `${input}: asset.output_bytes is the written file's size`);
+  return [encoded, tuned];
+}
+
+async function checkAsset(input, outDir) {
+  const copies = await writeCopies(input, outDir);
+  const v = await validate(copies);
+  for (const f of v.files) assert.equal(f.errors, 0, `${f.file}: ${JSON.stringify(f.messages)}`);
+  const r = await render(path.join(outDir, 'renders'), input, copies, { views: 2 });
+  const original = r.files[0];
+  for (const f of r.files.slice(1)) {
+    assert.equal(f.meshes, original.meshes, `${f.file} draws as many meshes as the original`);
+    assert.equal(f.textured_meshes, original.textured_meshes, `${f.file} stays textured`);
+  }
+  // A one-sided plane seen from behind covers nothing in that view; every file must cover some view.
+  for (const f of copies)
+    assert.ok(r.comparisons.some((c) => c.test === f && c.covered_pixels > 0), `${f} covers no pixel in any view`);
+  for (const c of r.comparisons) {
+    assert.ok(c.differing_fraction <= kMaxDiffering,
+      `${c.test} view ${c.view}: ${(100 * c.differing_fraction).toFixed(2)}% of the pixels differ by more than 32/255`);
+  }
+  return r;
+}
+
+test('the project\'s own assets come out valid and looking as they went in', async () => {
+  requireTools();
+  const assets = await ownAssets();
+  for (const input of assets) {
+    const name = path.basename(path.dirname(input));
+    if (name === 'morph_primitive') {
+      // Its only primitive has a morph target, which Draco cannot carry: nothing to tune, and said so.
+      const r = await jodtune(['tune', input, '--out', path.join(tmp, 'morph.glb')]);
+      assert.equal(r.code, 1);
+      assert.match(r.stderr, /morph target/);
+      assert.ok(!fs.existsSync(path.join(tmp, 'morph.glb')));
+      continue;
+    }
+    await checkAsset(input, path.join(tmp, 'out', name));
+  }
+});
+
+test('the shared assets come out valid and looking as they went in', async (t) => {
+  const shared = sharedAssets();
+  if (!shared) {
+    t.skip('../shared/assets is absent: skipping the real-asset checks');
+    return;
+  }
+  requireTools();
+  for (const input of shared) await checkAsset(input, path.join(tmp, 'shared', path.basename(input, '.glb')));
+});
