@@ -23,6 +23,33 @@ namespace {
 
 bool starts_with(const std::string& s, const char* prefix) { return s.rfind(prefix, 0) == 0; }
 
+// Why an attribute's accessor cannot be carried as the glTF 2.0 specification (§3.7.2.1) and
+// KHR_mesh_quantization allow that semantic (empty when it can). Integers wider than 16 bits are
+// refused for every semantic: the attribute values travel as floats, exact only up to 2^24.
+std::string attribute_shape_problem(const std::string& semantic, int components, int type, bool normalized) {
+  const bool is_float = type == 5126,
+             small_int = type == 5120 || type == 5121 || type == 5122 || type == 5123;
+  const bool unsigned_int = type == 5121 || type == 5123;
+  const std::string bad_type = semantic + " has a component type glTF does not allow for it";
+  if (type == 5125) return semantic + " uses 32-bit integer components, which jodtune cannot carry exactly";
+  if (semantic == "POSITION") return components == 3 ? "" : semantic + " is not VEC3";
+  if (semantic == "NORMAL" || semantic == "TANGENT") {
+    if (components != (semantic == "NORMAL" ? 3 : 4)) return semantic + " has the wrong number of components";
+    return is_float || (small_int && !unsigned_int && normalized) ? "" : bad_type;
+  }
+  if (starts_with(semantic, "TEXCOORD_")) return components == 2 ? "" : semantic + " is not VEC2";
+  if (starts_with(semantic, "COLOR_")) {
+    if (components != 3 && components != 4) return semantic + " is not VEC3 or VEC4";
+    return is_float || (unsigned_int && normalized) ? "" : bad_type;
+  }
+  if (starts_with(semantic, "JOINTS_")) {
+    if (components != 4) return semantic + " is not VEC4";
+    return unsigned_int && !normalized ? "" : semantic + " is not unsigned 8- or 16-bit integers";
+  }
+  if (starts_with(semantic, "WEIGHTS_")) return components == 4 ? "" : semantic + " is not VEC4";
+  return components >= 1 && components <= 4 ? "" : semantic + " is not a vector of 1 to 4 components";
+}
+
 // Extensions on a primitive that jodtune knows to leave geometry alone (or decodes itself).
 bool known_primitive_extension(const std::string& name) {
   return name == "KHR_draco_mesh_compression" || name == "KHR_materials_variants";
@@ -327,8 +354,8 @@ class AssetReader {
         else if (!unknown_extension.empty())
           out.reason =
               "carries the primitive extension " + unknown_extension + ", which jodtune does not know";
-        else if (!draco)
-          out.reason = untunable_attribute(prim);
+        else
+          out.reason = untunable_attribute(prim, draco != nullptr);
         if (out.reason.empty()) {
           out.geometry = draco ? read_draco(*draco, prim, what) : read_plain(prim, out.mode, what);
           if (out.geometry.num_triangles() == 0) out.reason = "has no triangles";
@@ -360,15 +387,20 @@ class AssetReader {
     return out;
   }
 
-  // Why a plain primitive's attributes cannot be carried (empty when they can).
-  std::string untunable_attribute(const json& prim) const {
+  // Why a primitive's attributes cannot be carried (empty when they can). A Draco primitive's data
+  // is its stream, so only the accessors' shapes count there.
+  std::string untunable_attribute(const json& prim, bool draco) const {
     for (const auto& [semantic, acc] : prim["attributes"].items()) {
       const std::size_t a = acc.get<std::size_t>();
-      if (d_.components(a) > 4) return "attribute " + semantic + " is a matrix";
+      const VertexAttribute s = d_.shape(a, semantic);
+      const std::string shape =
+          attribute_shape_problem(semantic, s.components, static_cast<int>(s.component_type), s.normalized);
+      if (!shape.empty()) return "attribute " + shape;
+      if (draco) continue;
       if (d_.is_sparse(a)) return "attribute " + semantic + " is a sparse accessor";
       if (!d_.has_data(a)) return "attribute " + semantic + " has no data (no bufferView)";
     }
-    if (prim.contains("indices") && !d_.has_data(prim["indices"].get<std::size_t>()))
+    if (!draco && prim.contains("indices") && !d_.has_data(prim["indices"].get<std::size_t>()))
       return "its indices have no data";
     return "";
   }

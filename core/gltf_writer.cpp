@@ -42,7 +42,10 @@ struct Builder {
   json out;
   std::vector<char> keep_accessor, keep_view;
   std::vector<std::size_t> accessor_map, view_map;
+  // Sizing a candidate needs the layout but not a copy of every image: then only bin_size grows.
+  bool sizes_only = false;
   std::string bin;
+  std::size_t bin_size = 0;
   json views = json::array(), accessors = json::array();
 
   void mark_accessor(const json& v) {
@@ -110,12 +113,16 @@ struct Builder {
   // Appends bytes as a new buffer view, keeping `phase` (the old offset mod 4) so that accessors
   // inside it stay aligned as they were.
   std::size_t add_view(std::string_view bytes, std::size_t phase, json view) {
-    while (bin.size() % 4 != phase % 4) bin.push_back('\0');
+    while (bin_size % 4 != phase % 4) {
+      if (!sizes_only) bin.push_back('\0');
+      ++bin_size;
+    }
     view["buffer"] = 0;
-    view["byteOffset"] = bin.size();
+    view["byteOffset"] = bin_size;
     view["byteLength"] = bytes.size();
     if (view["byteOffset"] == 0) view.erase("byteOffset");
-    bin.append(bytes.data(), bytes.size());
+    if (!sizes_only) bin.append(bytes.data(), bytes.size());
+    bin_size += bytes.size();
     views.push_back(std::move(view));
     return views.size() - 1;
   }
@@ -368,36 +375,70 @@ std::size_t AssetFiles::total_bytes() const {
   return total;
 }
 
-AssetFiles serialize_asset(const GltfAsset& asset, const AssetReplacements& replacements, AssetFormat format,
-                           const std::string& stem) {
+namespace {
+
+// The document with its replacements laid out: out (JSON), the buffer (or just its size).
+Builder build(const GltfAsset& asset, const AssetReplacements& replacements, AssetFormat format,
+              bool sizes_only, std::vector<std::pair<std::string, std::string>>& external) {
   if (replacements.size() != asset.primitives.size())
     throw std::invalid_argument("serialize_asset: one replacement slot per primitive is needed");
-  Builder b{asset, replacements, format, asset.doc, {}, {}, {}, {}, {}};
+  Builder b{asset, replacements, format, asset.doc};
+  b.sizes_only = sizes_only;
   b.mark();
   b.copy_kept();
   b.rewrite_primitives();
   b.remap_rest();
-  const auto external = b.place_images();
+  external = b.place_images();
   b.set_extensions();
-
   b.out.erase("accessors");
   b.out.erase("bufferViews");
   b.out.erase("buffers");
   if (!b.accessors.empty()) b.out["accessors"] = b.accessors;
   if (!b.views.empty()) b.out["bufferViews"] = b.views;
+  return b;
+}
+
+json buffers_entry(std::size_t bytes, const std::string& uri) {
+  json buffer = {{"byteLength", bytes}};
+  if (!uri.empty()) buffer["uri"] = uri;
+  return json::array({buffer});
+}
+
+std::size_t padded4(std::size_t n) { return (n + 3) / 4 * 4; }
+
+}  // namespace
+
+AssetFiles serialize_asset(const GltfAsset& asset, const AssetReplacements& replacements, AssetFormat format,
+                           const std::string& stem) {
+  std::vector<std::pair<std::string, std::string>> external;
+  Builder b = build(asset, replacements, format, false, external);
   AssetFiles files;
   files.geometry_bytes = b.geometry_bytes;
   if (format == AssetFormat::Glb) {
-    if (!b.bin.empty()) b.out["buffers"] = json::array({{{"byteLength", b.bin.size()}}});
+    if (b.bin_size) b.out["buffers"] = buffers_entry(b.bin_size, "");
     files.files.emplace_back(stem + ".glb", glb_container(b.out.dump(), b.bin));
   } else {
     const std::string bin_name = stem + ".bin";
-    if (!b.bin.empty()) b.out["buffers"] = json::array({{{"byteLength", b.bin.size()}, {"uri", bin_name}}});
+    if (b.bin_size) b.out["buffers"] = buffers_entry(b.bin_size, bin_name);
     files.files.emplace_back(stem + ".gltf", b.out.dump(1) + "\n");
-    if (!b.bin.empty()) files.files.emplace_back(bin_name, std::move(b.bin));
+    if (b.bin_size) files.files.emplace_back(bin_name, std::move(b.bin));
     for (const auto& e : external) files.files.push_back(e);
   }
   return files;
+}
+
+std::size_t serialized_size(const GltfAsset& asset, const AssetReplacements& replacements, AssetFormat format,
+                            const std::string& stem) {
+  std::vector<std::pair<std::string, std::string>> external;
+  Builder b = build(asset, replacements, format, true, external);
+  if (format == AssetFormat::Glb) {
+    if (b.bin_size) b.out["buffers"] = buffers_entry(b.bin_size, "");
+    return 12 + 8 + padded4(b.out.dump().size()) + (b.bin_size ? 8 + padded4(b.bin_size) : 0);
+  }
+  if (b.bin_size) b.out["buffers"] = buffers_entry(b.bin_size, stem + ".bin");
+  std::size_t total = b.out.dump(1).size() + 1 + b.bin_size;
+  for (const auto& e : external) total += e.second.size();
+  return total;
 }
 
 std::size_t write_asset(const GltfAsset& asset, const AssetReplacements& replacements,

@@ -40,6 +40,10 @@ struct AssetFiles {
 AssetFiles serialize_asset(const GltfAsset& asset, const AssetReplacements& replacements, AssetFormat format,
                            const std::string& stem);
 
+// serialize_asset(...).total_bytes() without copying the buffer's bytes (for sizing candidates).
+std::size_t serialized_size(const GltfAsset& asset, const AssetReplacements& replacements, AssetFormat format,
+                            const std::string& stem);
+
 // Writes next to `path` (each file through a temporary name and a rename; on failure nothing new is
 // left behind). Returns the bytes written, all files together.
 std::size_t write_asset(const GltfAsset& asset, const AssetReplacements& replacements,

@@ -114,7 +114,7 @@ codecs::Encoded AssetSource::encode_at(std::size_t level, const codecs::EncodeOp
     out.encode_seconds += prims[i].encode_seconds;
     out.decode_seconds += prims[i].decode_seconds;
   }
-  out.glb_bytes = serialize_asset(*asset_, slots, AssetFormat::Glb, "candidate").total_bytes();
+  out.glb_bytes = serialized_size(*asset_, slots, AssetFormat::Glb, "candidate");
   out.decoded =
       asset_world_mesh(*asset_, [&](std::size_t i) -> const PrimitiveGeometry& { return prims[i].decoded; });
   CleanReport report;
@@ -152,8 +152,7 @@ std::size_t AssetSource::write_uncompressed(std::size_t level, const std::string
 
 std::size_t AssetSource::uncompressed_level_bytes(std::size_t level) const {
   std::vector<DracoReplacement> replacements(asset_->primitives.size());
-  return serialize_asset(*asset_, uncompressed_slots(level, replacements), AssetFormat::Glb, "level")
-      .total_bytes();
+  return serialized_size(*asset_, uncompressed_slots(level, replacements), AssetFormat::Glb, "level");
 }
 
 AssetReplacements AssetSource::uncompressed_slots(std::size_t level,
@@ -200,6 +199,7 @@ AssetOutcome AssetSource::describe(std::size_t level, const codecs::EncodeOption
       o.name = meshes[p.mesh]["name"];
     o.tuned = p.tuned;
     o.reason = p.reason;
+    o.draco_input = p.draco;
     o.bytes_in = p.geometry_bytes;
     if (p.tuned) {
       replacements[i] = {prims[i].stream, prims[i].attribute_ids, &prims[i].decoded};
@@ -225,7 +225,7 @@ AssetOutcome AssetSource::describe(std::size_t level, const codecs::EncodeOption
   for (const PrimitiveOutcome& p : out.primitives)
     if (p.tuned) out.geometry_bytes_in -= p.bytes_out;
   out.geometry_bytes_in += asset_->tuned_geometry_bytes();
-  out.output_bytes = serialize_asset(*asset_, slots, AssetFormat::Glb, "candidate").total_bytes();
+  out.output_bytes = serialized_size(*asset_, slots, AssetFormat::Glb, "candidate");
   out.other_bytes = out.output_bytes - std::min(out.output_bytes, out.image_bytes + out.geometry_bytes_out);
   return out;
 }

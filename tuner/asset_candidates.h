@@ -24,6 +24,9 @@ struct PrimitiveOutcome {
   std::string name;  // the mesh's name, when it has one
   bool tuned = false;
   std::string reason;  // why not tuned
+  // The input was already Draco-compressed: the reference the metrics compare against is the decoded
+  // input, not an original the file no longer holds.
+  bool draco_input = false;
   std::size_t faces_in = 0, faces_out = 0, vertices_in = 0, vertices_out = 0;
   int qp = 0, qn = 0, qt = 0, qc = 0;  // 0 where the primitive has no such attribute (or is not tuned)
   std::size_t bytes_in = 0, bytes_out = 0;

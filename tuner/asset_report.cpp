@@ -21,6 +21,7 @@ nlohmann::json asset_json(const AssetOutcome& o) {
                      {"name", p.name},
                      {"tuned", p.tuned},
                      {"reason", p.tuned ? nlohmann::json(nullptr) : nlohmann::json(p.reason)},
+                     {"reference", p.draco_input ? "the decoded Draco input" : "the input"},
                      {"faces_in", p.faces_in},
                      {"faces_out", p.faces_out},
                      {"vertices_in", p.vertices_in},
@@ -50,9 +51,13 @@ std::string asset_summary(const AssetOutcome& o) {
                 o.geometry_bytes_in, o.geometry_bytes_out,
                 saved_percent(o.geometry_bytes_in, o.geometry_bytes_out), o.image_bytes);
   out << buf;
-  for (const PrimitiveOutcome& p : o.primitives)
+  for (const PrimitiveOutcome& p : o.primitives) {
     if (!p.tuned)
       out << "  mesh " << p.mesh << " primitive " << p.primitive << " kept as it was: " << p.reason << "\n";
+    if (p.tuned && p.draco_input)
+      out << "  mesh " << p.mesh << " primitive " << p.primitive
+          << " was Draco-compressed already: the reference is the decoded input\n";
+  }
   return out.str();
 }
 

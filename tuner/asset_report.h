@@ -10,7 +10,7 @@
 namespace jt::tuner {
 
 // {input_bytes, output_bytes, image_bytes, geometry_bytes_in, geometry_bytes_out, other_bytes,
-//  primitives:[{mesh, primitive, name, tuned, reason, faces_in, faces_out, vertices_in, vertices_out,
+//  primitives:[{mesh, primitive, name, tuned, reason, reference, faces_in, faces_out, vertices_in, vertices_out,
 //  qp, qn, qt, qc, bytes_in, bytes_out}]}
 nlohmann::json asset_json(const AssetOutcome& outcome);
 // Lines for the printed summary: whole-file bytes before and after, geometry alone, and every

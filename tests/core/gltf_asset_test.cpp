@@ -291,3 +291,90 @@ TEST(GltfAsset, JointsMustNameJointsOfTheSkin) {
 }
 
 }  // namespace
+
+namespace {
+
+// KHR_mesh_quantization: int16 positions scaled by their node, int8 normalized normals, uint16
+// normalized texture coordinates.
+TEST(GltfAsset, MeshQuantizationAttributesDecode) {
+  std::string bin;
+  auto put = [&](const void* p, std::size_t n) {
+    bin.append(static_cast<const char*>(p), n);
+    while (bin.size() % 4) bin.push_back('\0');
+  };
+  const std::int16_t pos[12] = {0, 0, 0, 0, 100, 0, 0, 0, 0, 100, 0, 0};  // VEC3 rows padded to 8 bytes
+  const std::int8_t nor[12] = {0, 0, 127, 0, 0, 0, 127, 0, 0, 0, 127, 0};
+  const std::uint16_t uv[6] = {0, 0, 65535, 0, 0, 65535};
+  const std::uint16_t idx[3] = {0, 1, 2};
+  put(pos, sizeof pos);
+  put(nor, sizeof nor);
+  put(uv, sizeof uv);
+  put(idx, sizeof idx);
+  const json doc = {
+      {"asset", {{"version", "2.0"}}},
+      {"extensionsUsed", {"KHR_mesh_quantization"}},
+      {"extensionsRequired", {"KHR_mesh_quantization"}},
+      {"scenes", {{{"nodes", {0}}}}},
+      {"nodes", {{{"mesh", 0}, {"scale", {0.01, 0.01, 0.01}}}}},
+      {"meshes",
+       {{{"primitives",
+          {{{"attributes", {{"POSITION", 0}, {"NORMAL", 1}, {"TEXCOORD_0", 2}}}, {"indices", 3}}}}}}},
+      {"accessors",
+       {{{"bufferView", 0},
+         {"componentType", 5122},
+         {"count", 3},
+         {"type", "VEC3"},
+         {"min", {0, 0, 0}},
+         {"max", {100, 100, 0}}},
+        {{"bufferView", 1}, {"componentType", 5120}, {"normalized", true}, {"count", 3}, {"type", "VEC3"}},
+        {{"bufferView", 2}, {"componentType", 5123}, {"normalized", true}, {"count", 3}, {"type", "VEC2"}},
+        {{"bufferView", 3}, {"componentType", 5123}, {"count", 3}, {"type", "SCALAR"}}}},
+      {"bufferViews",
+       {{{"buffer", 0}, {"byteOffset", 0}, {"byteLength", 24}, {"byteStride", 8}},
+        {{"buffer", 0}, {"byteOffset", 24}, {"byteLength", 12}, {"byteStride", 4}},
+        {{"buffer", 0}, {"byteOffset", 36}, {"byteLength", 12}},
+        {{"buffer", 0}, {"byteOffset", 48}, {"byteLength", 6}}}},
+      {"buffers", {{{"byteLength", bin.size()}}}}};
+  const jt::GltfAsset asset = jt::parse_gltf_asset(glb_bytes(doc, bin), "quantized.glb");
+  ASSERT_TRUE(asset.primitives[0].tuned) << asset.primitives[0].reason;
+  const jt::PrimitiveGeometry& g = asset.primitives[0].geometry;
+  EXPECT_EQ(g.find("POSITION")->values, (std::vector<float>{0, 0, 0, 100, 0, 0, 0, 100, 0}));
+  EXPECT_EQ(g.find("POSITION")->component_type, jt::ComponentType::Int16);
+  EXPECT_FLOAT_EQ(g.find("NORMAL")->values[2], 1.0f);
+  EXPECT_FLOAT_EQ(g.find("TEXCOORD_0")->values[2], 1.0f);
+  const jt::Mesh world = jt::asset_world_mesh(asset);
+  EXPECT_NEAR(world.bbox().max.x(), 1.0, 1e-12);
+  // Written back plainly, the attributes keep their types and values.
+  jt::DracoReplacement r;
+  r.decoded = &g;
+  const jt::AssetFiles files = jt::serialize_asset(asset, {&r}, jt::AssetFormat::Glb, "q");
+  const jt::GltfAsset again = jt::parse_gltf_asset(files.files[0].second, "q.glb");
+  for (const char* semantic : {"POSITION", "NORMAL", "TEXCOORD_0"}) {
+    EXPECT_EQ(again.primitives[0].geometry.find(semantic)->values, g.find(semantic)->values) << semantic;
+    EXPECT_EQ(again.primitives[0].geometry.find(semantic)->component_type, g.find(semantic)->component_type);
+  }
+}
+
+}  // namespace
+
+namespace {
+
+TEST(GltfAsset, SerializedSizeIsTheWrittenSize) {
+  jt::test::TempDir dir;
+  for (const auto& a :
+       {jt::test::textured_grid(dir.path() / "g", 8), jt::test::external_gltf(dir.path() / "e"),
+        jt::test::skinned_strip(dir.path() / "s")}) {
+    const jt::GltfAsset in = jt::read_gltf_asset(a.path.string());
+    std::vector<jt::DracoReplacement> storage(in.primitives.size());
+    jt::AssetReplacements slots(in.primitives.size(), nullptr);
+    for (std::size_t i = 0; i < slots.size(); ++i) {
+      storage[i].decoded = &in.primitives[i].geometry;
+      slots[i] = &storage[i];
+    }
+    for (jt::AssetFormat f : {jt::AssetFormat::Glb, jt::AssetFormat::Gltf})
+      EXPECT_EQ(jt::serialized_size(in, slots, f, "x"), jt::serialize_asset(in, slots, f, "x").total_bytes())
+          << a.path;
+  }
+}
+
+}  // namespace
