@@ -11,6 +11,7 @@
 #include "core/mesh_io.h"
 #include "tuner/asset_candidates.h"
 #include "tuner/asset_report.h"
+#include "tuner/tune_cli.h"
 #include "tuner/tune_input.h"
 
 namespace {
@@ -18,15 +19,29 @@ namespace {
 struct EncodeArgs {
   std::string mesh, out;
   jt::codecs::EncodeOptions options;
+  std::string qn = "auto", qt = "auto";
+  double normal_error_deg = jt::tuner::AttributeRules{}.normal_error_deg;
   bool json = false;
 };
 
+// --qn/--qt auto: glTF assets choose from what the attribute feeds; bare meshes keep Draco's 10/12.
+jt::tuner::AttributeRules rules_of(EncodeArgs& a) {
+  jt::tuner::AttributeRules rules;
+  rules.normal_auto = a.qn == "auto";
+  rules.texcoord_auto = a.qt == "auto";
+  rules.normal_error_deg = a.normal_error_deg;
+  if (!rules.normal_auto) a.options.qn = jt::tuner::parse_bits(a.qn, "--qn");
+  if (!rules.texcoord_auto) a.options.qt = jt::tuner::parse_bits(a.qt, "--qt");
+  return rules;
+}
+
 // A glTF input is encoded whole: every primitive that can be carried becomes a Draco stream with all
 // its attributes, and everything else is written back as it was.
-int run_encode_asset(const EncodeArgs& a, const jt::tuner::TuneInput& input) {
+int run_encode_asset(const EncodeArgs& a, const jt::tuner::TuneInput& input,
+                     const jt::tuner::AttributeRules& rules) {
   const auto start = std::chrono::steady_clock::now();
   jt::tuner::check_output_kind(input, a.out);
-  jt::tuner::AssetSource source(input.asset);
+  jt::tuner::AssetSource source(input.asset, rules, a.options);
   source.build_levels({1.0}, {});
   const jt::codecs::Encoded e = source.encode(0, a.options);
   jt::tuner::AssetOutcome outcome = source.describe(0, a.options);
@@ -61,10 +76,11 @@ int run_encode_asset(const EncodeArgs& a, const jt::tuner::TuneInput& input) {
   return 0;
 }
 
-int run_encode(const EncodeArgs& a) {
+int run_encode(EncodeArgs& a) {
   const auto start = std::chrono::steady_clock::now();
+  const jt::tuner::AttributeRules rules = rules_of(a);
   const jt::tuner::TuneInput input = jt::tuner::load_tune_input(a.mesh);
-  if (input.asset) return run_encode_asset(a, input);
+  if (input.asset) return run_encode_asset(a, input, rules);
   const jt::Mesh& mesh = input.loaded.mesh;
   // encode() gives the decoded mesh and both container sizes; the file itself is then written
   // with the same settings, so its size is the glb_bytes / drc_bytes reported.
@@ -112,8 +128,18 @@ jt::cli::RegisterCommand reg{
       auto a = std::make_shared<EncodeArgs>();
       app.add_option("mesh", a->mesh, "Mesh file (.obj .ply .off .stl .gltf .glb .drc)")->required();
       app.add_option("--qp", a->options.qp, "Position quantization bits (1-30)")->required();
-      app.add_option("--qn", a->options.qn, "Normal quantization bits (1-30)")->capture_default_str();
-      app.add_option("--qt", a->options.qt, "Texture-coordinate quantization bits (1-30)")
+      app.add_option(
+             "--qn", a->qn,
+             "Normal bits (1-30), or auto: for glTF assets the fewest within --normal-error-deg (bare "
+             "meshes: 10)")
+          ->capture_default_str();
+      app.add_option(
+             "--qt", a->qt,
+             "Texture-coordinate bits (1-30), or auto: for glTF assets half a texel of the largest texture "
+             "the set feeds (bare meshes: 12)")
+          ->capture_default_str();
+      app.add_option("--normal-error-deg", a->normal_error_deg,
+                     "worst normal error --qn auto allows, in degrees")
           ->capture_default_str();
       app.add_option("--qc", a->options.qc, "Colour quantization bits (1-30)")->capture_default_str();
       app.add_option("--speed", a->options.speed, "Draco encoder speed 0-10 (10 - compression level)")

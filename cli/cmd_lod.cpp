@@ -48,7 +48,7 @@ int run_lod(const LodArgs& a) {
   o.viewing = a.viewing.spec();
   o.distance_model = a.viewing.model();
 
-  LodTable table = build_lod_table(loaded.mesh, o, input.source());
+  LodTable table = build_lod_table(loaded.mesh, o, input.source({}, o.encode));
   nlohmann::json j = a.out_dir.empty() ? lod_json(table, o) : write_lod_dir(table, o, a.out_dir);
   j["input"] = {
       {"path", a.mesh}, {"vertices", loaded.mesh.num_vertices()}, {"faces", loaded.mesh.num_faces()}};

@@ -37,7 +37,7 @@ int run_tune(const TuneArgs& a) {
   options.search.appearance_threshold = a.appearance.threshold;
   options.progress = terminal_progress("tune", a.quiet);
 
-  const TuneRun run = tune(loaded.mesh, options, input.source());
+  const TuneRun run = tune(loaded.mesh, options, input.source(options.grid.attributes, options.grid.encode));
   if (options.progress) std::fprintf(stderr, "\n");
   const TuneResult& r = run.result;
   const InputFacts facts = input_facts(a.mesh, loaded);

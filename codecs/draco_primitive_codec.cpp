@@ -26,6 +26,8 @@ bool starts_with(const std::string& s, const char* prefix) { return s.rfind(pref
 
 // Bits for a float attribute by its semantic; 0 (lossless) for semantics without a setting.
 int float_bits(const std::string& semantic, const PrimitiveBits& b) {
+  for (const auto& [name, bits] : b.per_semantic)
+    if (name == semantic) return bits;
   if (semantic == "POSITION") return b.position;
   if (semantic == "NORMAL") return b.normal;
   if (semantic == "TANGENT") return b.tangent;
@@ -57,6 +59,7 @@ EncodedPrimitive encode_primitive(const PrimitiveGeometry& g, const PrimitiveBit
   check_bits(bits.color, "color");
   check_bits(bits.tangent, "tangent");
   check_bits(bits.weights, "weights");
+  for (const auto& [name, value] : bits.per_semantic) check_bits(value, name.c_str());
   if (bits.speed < 0 || bits.speed > 10)
     throw std::invalid_argument("encode_primitive: speed must be 0-10, got " + std::to_string(bits.speed));
   if (g.num_triangles() == 0) throw std::runtime_error("encode_primitive: the primitive has no triangles");

@@ -5,6 +5,8 @@
 #include <array>
 #include <cstdint>
 #include <optional>
+#include <string>
+#include <utility>
 #include <vector>
 
 #include "core/draco_primitive.h"
@@ -31,7 +33,9 @@ struct PrimitiveBits {
   int tangent = 0;
   int weights = 0;
   std::optional<PositionGrid> grid;  // set: positions quantize on this box, not the primitive's bounds
-  int speed = 3;                     // Draco encoder/decoder speed 0-10, as codecs::EncodeOptions
+  // Bits for particular semantics ("TEXCOORD_1", "NORMAL"), overriding the kind's setting above.
+  std::vector<std::pair<std::string, int>> per_semantic;
+  int speed = 3;  // Draco encoder/decoder speed 0-10, as codecs::EncodeOptions
 };
 
 struct EncodedPrimitive {

@@ -79,10 +79,15 @@ GltfAsset parse_gltf_asset(std::string_view bytes, const std::string& name);
 // required extension is refused by name.
 bool is_supported_required_extension(const std::string& name);
 
+// Vertices closer than this fraction of the asset's largest side are one vertex to the metrics: two
+// steps of a 16-bit grid (qp 16, the finest the default grid tries), well within the 1e-4 of the
+// diagonal under which a copy must score invisible.
+inline constexpr double kNearCoincidentFraction = 2.0 / 65535.0;
+
 // The world-space triangles of every tuned primitive of every instance, merged: positions welded
-// exactly, normals and TEXCOORD_0 kept per corner when every primitive has them, COLOR_0 per vertex.
-// `geometry_of(i)` gives the geometry to use for primitives[i] (the read one, or a candidate's).
-// Throws MeshIoError when nothing is left to tune.
+// within kNearCoincidentFraction of the largest side, normals and TEXCOORD_0 kept per corner when every
+// primitive has them, COLOR_0 per vertex. `geometry_of(i)` gives the geometry to use for primitives[i] (the
+// read one, or a candidate's). Throws MeshIoError when nothing is left to tune.
 template <typename GeometryOf>
 Mesh asset_world_mesh(const GltfAsset& asset, GeometryOf geometry_of);
 Mesh asset_world_mesh(const GltfAsset& asset);

@@ -40,11 +40,11 @@ struct Builder {
   const AssetReplacements& replacements;
   AssetFormat format;
   json out;
-  std::vector<char> keep_accessor, keep_view;
-  std::vector<std::size_t> accessor_map, view_map;
+  std::vector<char> keep_accessor = {}, keep_view = {};
+  std::vector<std::size_t> accessor_map = {}, view_map = {};
   // Sizing a candidate needs the layout but not a copy of every image: then only bin_size grows.
   bool sizes_only = false;
-  std::string bin;
+  std::string bin = {};
   std::size_t bin_size = 0;
   json views = json::array(), accessors = json::array();
 

@@ -2,6 +2,9 @@
 
 #include <tbb/parallel_sort.h>
 
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
 #include <numeric>
 
 namespace jt {
@@ -34,6 +37,73 @@ std::vector<std::uint32_t> weld_exact(const std::vector<Vec3>& points, std::vect
       unique.push_back(points[i]);
     }
     out[i] = v;
+  }
+  return out;
+}
+
+namespace {
+
+std::uint32_t find_root(std::vector<std::uint32_t>& parent, std::uint32_t i) {
+  while (parent[i] != i) {
+    parent[i] = parent[parent[i]];
+    i = parent[i];
+  }
+  return i;
+}
+
+}  // namespace
+
+std::vector<std::uint32_t> weld_within(const std::vector<Vec3>& points, double tolerance,
+                                       std::vector<Vec3>& unique) {
+  if (!(tolerance > 0.0)) return weld_exact(points, unique);
+  const std::size_t n = points.size();
+  // Points binned into cells one tolerance wide (sorted by cell, not hashed): two points within the
+  // tolerance lie in the same or neighbouring cells, so each point checks 27 cells by binary search.
+  struct Cell {
+    std::int64_t x, y, z;
+    bool operator<(const Cell& o) const { return x != o.x ? x < o.x : y != o.y ? y < o.y : z < o.z; }
+    bool operator==(const Cell& o) const { return x == o.x && y == o.y && z == o.z; }
+  };
+  auto cell_of = [&](const Vec3& p) {
+    return Cell{std::int64_t(std::floor(p.x() / tolerance)), std::int64_t(std::floor(p.y() / tolerance)),
+                std::int64_t(std::floor(p.z() / tolerance))};
+  };
+  std::vector<std::uint32_t> order(n);
+  std::iota(order.begin(), order.end(), 0u);
+  std::vector<Cell> cells(n);
+  for (std::size_t i = 0; i < n; ++i) cells[i] = cell_of(points[i]);
+  tbb::parallel_sort(order.begin(), order.end(), [&](std::uint32_t a, std::uint32_t b) {
+    return cells[a] < cells[b] || (cells[a] == cells[b] && a < b);
+  });
+  std::vector<Cell> sorted(n);
+  for (std::size_t i = 0; i < n; ++i) sorted[i] = cells[order[i]];
+  std::vector<std::uint32_t> parent(n);
+  std::iota(parent.begin(), parent.end(), 0u);
+  const double t2 = tolerance * tolerance;
+  for (std::size_t i = 0; i < n; ++i) {
+    const Cell c = cells[i];
+    for (std::int64_t dx = -1; dx <= 1; ++dx)
+      for (std::int64_t dy = -1; dy <= 1; ++dy)
+        for (std::int64_t dz = -1; dz <= 1; ++dz) {
+          const Cell q{c.x + dx, c.y + dy, c.z + dz};
+          for (auto it = std::lower_bound(sorted.begin(), sorted.end(), q); it != sorted.end() && *it == q;
+               ++it) {
+            const std::uint32_t j = order[std::size_t(it - sorted.begin())];
+            if (j <= i || (points[i] - points[j]).squaredNorm() > t2) continue;
+            const std::uint32_t a = find_root(parent, std::uint32_t(i)), b = find_root(parent, j);
+            if (a != b) parent[std::max(a, b)] = std::min(a, b);  // the lowest index leads its cluster
+          }
+        }
+  }
+  std::vector<std::uint32_t> vertex(n, UINT32_MAX), out(n);
+  unique.clear();
+  for (std::size_t i = 0; i < n; ++i) {
+    const std::uint32_t r = find_root(parent, std::uint32_t(i));
+    if (vertex[r] == UINT32_MAX) {
+      vertex[r] = static_cast<std::uint32_t>(unique.size());
+      unique.push_back(points[r]);
+    }
+    out[i] = vertex[r];
   }
   return out;
 }

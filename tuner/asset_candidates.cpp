@@ -14,8 +14,6 @@ namespace {
 
 constexpr std::size_t kInput = std::numeric_limits<std::size_t>::max();
 
-bool has_prefix(const VertexAttribute& a, const char* prefix) { return a.semantic.rfind(prefix, 0) == 0; }
-
 // Bytes a primitive's geometry takes stored plainly: each attribute in its own component type
 // (rows padded to 4 bytes, as glTF requires for vertex attributes), indices as 16 or 32 bits.
 std::size_t plain_bytes(const PrimitiveGeometry& g) {
@@ -41,11 +39,21 @@ codecs::PrimitiveBits primitive_bits(const codecs::EncodeOptions& o) {
   return bits;
 }
 
-AssetSource::AssetSource(std::shared_ptr<const GltfAsset> asset) : asset_(std::move(asset)) {
+AssetSource::AssetSource(std::shared_ptr<const GltfAsset> asset, const AttributeRules& rules,
+                         const codecs::EncodeOptions& base)
+    : asset_(std::move(asset)) {
   inputs_.resize(asset_->primitives.size());
   for (std::size_t i = 0; i < inputs_.size(); ++i)
     if (asset_->primitives[i].tuned) inputs_[i] = merge_identical_vertices(asset_->primitives[i].geometry);
   chains_.resize(inputs_.size());
+  plans_ = plan_attribute_bits(*asset_, inputs_, base, rules);
+  grid_ = plan_position_grid(*asset_, inputs_);
+}
+
+std::optional<MeshGrid> AssetSource::grid_of(std::size_t i, int qp) const {
+  if (inputs_[i].attributes.empty() || inputs_[i].attributes.front().component_type != ComponentType::Float)
+    return std::nullopt;
+  return mesh_grid(grid_, asset_->primitives[i].mesh, qp);
 }
 
 const PrimitiveGeometry& AssetSource::geometry(std::size_t i, std::size_t level) const {
@@ -94,9 +102,16 @@ const std::vector<lod::LodLevel>& AssetSource::build_levels(const std::vector<do
 std::vector<codecs::EncodedPrimitive> AssetSource::encode_all(std::size_t level,
                                                               const codecs::EncodeOptions& options) const {
   std::vector<codecs::EncodedPrimitive> out(asset_->primitives.size());
-  const codecs::PrimitiveBits bits = primitive_bits(options);
-  for (std::size_t i = 0; i < out.size(); ++i)
-    if (asset_->primitives[i].tuned) out[i] = codecs::encode_primitive(geometry(i, level), bits);
+  for (std::size_t i = 0; i < out.size(); ++i) {
+    if (!asset_->primitives[i].tuned) continue;
+    codecs::PrimitiveBits bits = primitive_bits(options);
+    apply_plan(plans_[i], bits);
+    if (const std::optional<MeshGrid> g = grid_of(i, options.qp)) {
+      bits.grid = g->grid;
+      bits.position = g->bits;
+    }
+    out[i] = codecs::encode_primitive(geometry(i, level), bits);
+  }
   return out;
 }
 
@@ -187,6 +202,7 @@ AssetOutcome AssetSource::describe(std::size_t level, const codecs::EncodeOption
   AssetOutcome out;
   out.input_bytes = asset_->input_bytes;
   out.image_bytes = asset_->image_bytes();
+  out.position_step = grid_.world_side / (std::ldexp(1.0, options.qp) - 1.0);
   std::vector<DracoReplacement> replacements(prims.size());
   AssetReplacements slots(prims.size(), nullptr);
   const nlohmann::json& meshes = asset_->doc["meshes"];
@@ -210,11 +226,20 @@ AssetOutcome AssetSource::describe(std::size_t level, const codecs::EncodeOption
       o.vertices_out = prims[i].decoded.num_vertices();
       o.bytes_out = prims[i].stream.size();
       o.qp = options.qp;
-      for (const VertexAttribute& a : p.geometry.attributes) {
-        if (a.semantic == "NORMAL") o.qn = options.qn;
-        if (has_prefix(a, "TEXCOORD_")) o.qt = options.qt;
-        if (has_prefix(a, "COLOR_")) o.qc = options.qc;
+      o.attribute_bits = plans_[i];
+      for (const AttributeChoice& c : plans_[i]) {
+        if (c.semantic == "NORMAL") o.qn = c.bits;
+        if (c.semantic.rfind("TEXCOORD_", 0) == 0) o.qt = std::max(o.qt, c.bits);
+        if (c.semantic.rfind("COLOR_", 0) == 0) o.qc = std::max(o.qc, c.bits);
+        if (c.semantic == "TANGENT" || c.semantic.rfind("WEIGHTS_", 0) == 0) o.qg = std::max(o.qg, c.bits);
       }
+      // Position: bits over the asset's largest side, and the largest error that leaves.
+      const double step = grid_.world_side / (std::ldexp(1.0, options.qp) - 1.0);
+      o.attribute_bits.insert(
+          o.attribute_bits.begin(),
+          AttributeChoice{"POSITION", options.qp,
+                          "the asset's grid: " + std::to_string(options.qp) + " bits over its largest side",
+                          step / 2 * std::sqrt(3.0), "units"});
     } else {
       o.bytes_out = p.geometry_bytes;
     }

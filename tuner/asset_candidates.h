@@ -14,7 +14,9 @@
 #include "core/gltf_asset.h"
 #include "core/gltf_writer.h"
 #include "lod/simplify_primitive.h"
+#include "tuner/attribute_plan.h"
 #include "tuner/candidate_source.h"
+#include "tuner/position_grid.h"
 
 namespace jt::tuner {
 
@@ -29,12 +31,15 @@ struct PrimitiveOutcome {
   bool draco_input = false;
   std::size_t faces_in = 0, faces_out = 0, vertices_in = 0, vertices_out = 0;
   int qp = 0, qn = 0, qt = 0, qc = 0;  // 0 where the primitive has no such attribute (or is not tuned)
+  int qg = 0;                          // generic attributes (tangents, weights, custom): 0 = lossless
+  PrimitivePlan attribute_bits;        // every attribute's bits, rule and largest error
   std::size_t bytes_in = 0, bytes_out = 0;
 };
 
 struct AssetOutcome {
   std::size_t input_bytes = 0, output_bytes = 0, image_bytes = 0;
   std::size_t geometry_bytes_in = 0, geometry_bytes_out = 0, other_bytes = 0;
+  double position_step = 0.0;  // the asset grid's world-space step at the candidate's qp
   std::vector<PrimitiveOutcome> primitives;
 };
 
@@ -42,7 +47,14 @@ codecs::PrimitiveBits primitive_bits(const codecs::EncodeOptions& options);
 
 class AssetSource : public CandidateSource {
  public:
-  explicit AssetSource(std::shared_ptr<const GltfAsset> asset);
+  // `rules` and `base` (--qn, --qt, --qc) decide the attribute bits once (tuner/attribute_plan.h);
+  // positions go on the asset's grid (tuner/position_grid.h) at each candidate's qp.
+  explicit AssetSource(std::shared_ptr<const GltfAsset> asset, const AttributeRules& rules = {},
+                       const codecs::EncodeOptions& base = {});
+  const std::vector<PrimitivePlan>& attribute_plans() const { return plans_; }
+  // The grid of asset.primitives[i]'s mesh at `qp` (none for integer positions).
+  std::optional<MeshGrid> grid_of(std::size_t i, int qp) const;
+  const PositionGridPlan& position_grid() const { return grid_; }
 
   const std::vector<lod::LodLevel>& build_levels(const std::vector<double>& ratios,
                                                  const lod::SimplifyOptions& options) override;
@@ -73,6 +85,8 @@ class AssetSource : public CandidateSource {
   // Each tuned primitive with identical vertices merged (core/primitive_weld.h): the input the
   // levels and encodings start from. Empty for primitives that are not tuned.
   std::vector<PrimitiveGeometry> inputs_;
+  std::vector<PrimitivePlan> plans_;
+  PositionGridPlan grid_;
   std::vector<std::vector<lod::PrimitiveLevel>> chains_;  // per primitive (empty for untuned ones)
   std::vector<lod::LodLevel> levels_;
 };

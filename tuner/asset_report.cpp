@@ -15,7 +15,13 @@ double saved_percent(std::size_t before, std::size_t after) {
 
 nlohmann::json asset_json(const AssetOutcome& o) {
   nlohmann::json prims = nlohmann::json::array();
-  for (const PrimitiveOutcome& p : o.primitives)
+  for (const PrimitiveOutcome& p : o.primitives) {
+    nlohmann::json bits = nlohmann::json::object();
+    for (const AttributeChoice& c : p.attribute_bits)
+      bits[c.semantic] = {{"bits", c.bits ? nlohmann::json(c.bits) : nlohmann::json("lossless")},
+                          {"rule", c.rule},
+                          {"max_error", c.bits ? nlohmann::json(c.max_error) : nlohmann::json(0.0)},
+                          {"unit", c.unit}};
     prims.push_back({{"mesh", p.mesh},
                      {"primitive", p.primitive},
                      {"name", p.name},
@@ -30,15 +36,23 @@ nlohmann::json asset_json(const AssetOutcome& o) {
                      {"qn", bits_or_null(p.qn)},
                      {"qt", bits_or_null(p.qt)},
                      {"qc", bits_or_null(p.qc)},
+                     {"qg", p.tuned ? (p.qg ? nlohmann::json(p.qg) : nlohmann::json("lossless"))
+                                    : nlohmann::json(nullptr)},
+                     {"attribute_bits", bits},
                      {"bytes_in", p.bytes_in},
                      {"bytes_out", p.bytes_out}});
-  return {{"input_bytes", o.input_bytes},
-          {"output_bytes", o.output_bytes},
-          {"image_bytes", o.image_bytes},
-          {"geometry_bytes_in", o.geometry_bytes_in},
-          {"geometry_bytes_out", o.geometry_bytes_out},
-          {"other_bytes", o.other_bytes},
-          {"primitives", prims}};
+  }
+  return {
+      {"input_bytes", o.input_bytes},
+      {"qp_meaning",
+       "position bits over the asset's largest world-space bounding-box side, one grid for every primitive"},
+      {"position_step", o.position_step},
+      {"output_bytes", o.output_bytes},
+      {"image_bytes", o.image_bytes},
+      {"geometry_bytes_in", o.geometry_bytes_in},
+      {"geometry_bytes_out", o.geometry_bytes_out},
+      {"other_bytes", o.other_bytes},
+      {"primitives", prims}};
 }
 
 std::string asset_summary(const AssetOutcome& o) {

@@ -10,8 +10,8 @@
 namespace jt::tuner {
 
 // {input_bytes, output_bytes, image_bytes, geometry_bytes_in, geometry_bytes_out, other_bytes,
-//  primitives:[{mesh, primitive, name, tuned, reason, reference, faces_in, faces_out, vertices_in, vertices_out,
-//  qp, qn, qt, qc, bytes_in, bytes_out}]}
+//  primitives:[{mesh, primitive, name, tuned, reason, reference, faces_in, faces_out, vertices_in,
+//  vertices_out, qp, qn, qt, qc, bytes_in, bytes_out}]}
 nlohmann::json asset_json(const AssetOutcome& outcome);
 // Lines for the printed summary: whole-file bytes before and after, geometry alone, and every
 // primitive left as it was with its reason.

@@ -168,7 +168,7 @@ std::vector<BatchEntry> tune_all(const std::string& dir, const BatchOptions& opt
           const TuneInput input = load_tune_input(e.mesh);
           TuneOptions t = options.tune;
           t.progress = nullptr;
-          const TuneRun run = tune(input.loaded.mesh, t, input.source());
+          const TuneRun run = tune(input.loaded.mesh, t, input.source(t.grid.attributes, t.grid.encode));
           if (!e.output.empty()) fs::create_directories(fs::path(e.output).parent_path());
           // The tuned file first, the report last: a report present means the mesh is done.
           const TuneOutput output =

@@ -10,6 +10,7 @@
 #include "codecs/draco_codec.h"
 #include "lod/simplify.h"
 #include "retarget/model.h"
+#include "tuner/attribute_plan.h"
 #include "tuner/candidate_source.h"
 #include "tuner/scorer.h"
 #include "tuner/search.h"
@@ -28,6 +29,7 @@ struct GridOptions {
   Container container = Container::Glb;
   retarget::DistanceModel distance_model = retarget::DistanceModel::Fitted;
   codecs::EncodeOptions encode;  // everything but qp (normals, texcoords, speed)
+  AttributeRules attributes;     // glTF assets: --qt auto, --qn auto (tuner/attribute_plan.h)
   lod::SimplifyOptions simplify;
 };
 

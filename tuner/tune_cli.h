@@ -62,25 +62,54 @@ struct ViewingCli {
   }
 };
 
+// "auto" or a number of bits in 1..30.
+inline int parse_bits(const std::string& text, const std::string& flag) {
+  std::size_t used = 0;
+  int bits = 0;
+  try {
+    bits = std::stoi(text, &used);
+  } catch (const std::exception&) {
+    used = 0;
+  }
+  if (used == 0 || used != text.size() || bits < 1 || bits > 30)
+    throw std::runtime_error(flag + ": expected auto or bits in 1..30, got '" + text + "'");
+  return bits;
+}
+
 // The candidate grid's options: --ratios, --qp, --metric, --container, --qn, --qt, --speed.
 struct GridCli {
   std::string ratios = "1,0.5,0.25,0.125,0.0625";
   std::string qp = "6:16";
   std::string metric = "both";
   std::string container = "glb";
-  int qn = codecs::EncodeOptions{}.qn, qt = codecs::EncodeOptions{}.qt;
+  std::string qn = "auto", qt = "auto";
+  double normal_error_deg = AttributeRules{}.normal_error_deg;
   int speed = codecs::EncodeOptions{}.speed;
 
   void add(CLI::App& app) {
     app.add_option("--ratios", ratios, "QEM levels as fractions of the triangles")->capture_default_str();
-    app.add_option("--qp", qp, "Draco position bits: FIRST:LAST[:STEP] or a list")->capture_default_str();
+    app.add_option(
+           "--qp", qp,
+           "Draco position bits: FIRST:LAST[:STEP] or a list (glTF assets: bits over the asset's largest "
+           "bounding-box side, one grid shared by every primitive)")
+        ->capture_default_str();
     app.add_option("--metric", metric, "msdm2, fmpd or both (both: the larger |JOD| decides)")
         ->capture_default_str();
     app.add_option("--container", container, "size that counts: glb or drc")
         ->check(CLI::IsMember({"glb", "drc"}))
         ->capture_default_str();
-    app.add_option("--qn", qn, "Draco normal bits")->capture_default_str();
-    app.add_option("--qt", qt, "Draco texture-coordinate bits")->capture_default_str();
+    app.add_option(
+           "--qn", qn,
+           "Draco normal bits, or auto: for glTF assets the fewest whose worst angular error is within "
+           "--normal-error-deg (bare meshes: 10)")
+        ->capture_default_str();
+    app.add_option(
+           "--qt", qt,
+           "Draco texture-coordinate bits, or auto: for glTF assets the fewest keeping half a texel of the "
+           "largest texture the set feeds (12 where no texture reads it; bare meshes: 12)")
+        ->capture_default_str();
+    app.add_option("--normal-error-deg", normal_error_deg, "worst normal error --qn auto allows, in degrees")
+        ->capture_default_str();
     app.add_option("--speed", speed, "Draco encoder speed 0-10 (10 - compression level)")
         ->capture_default_str();
   }
@@ -92,8 +121,12 @@ struct GridCli {
     g.metric = parse_metric_choice(metric);
     g.container = parse_container(container);
     g.distance_model = model;
-    g.encode.qn = qn;
-    g.encode.qt = qt;
+    g.attributes.normal_auto = qn == "auto";
+    g.attributes.texcoord_auto = qt == "auto";
+    g.attributes.normal_error_deg = normal_error_deg;
+    if (!g.attributes.normal_auto) g.encode.qn = parse_bits(qn, "--qn");
+    if (!g.attributes.texcoord_auto) g.encode.qt = parse_bits(qt, "--qt");
+    if (!(normal_error_deg > 0.0)) throw std::runtime_error("--normal-error-deg must be > 0");
     g.encode.speed = speed;
     return g;
   }

@@ -6,9 +6,10 @@
 
 namespace jt::tuner {
 
-std::unique_ptr<CandidateSource> TuneInput::source() const {
+std::unique_ptr<CandidateSource> TuneInput::source(const AttributeRules& rules,
+                                                   const codecs::EncodeOptions& base) const {
   if (!asset) return nullptr;
-  return std::make_unique<AssetSource>(asset);
+  return std::make_unique<AssetSource>(asset, rules, base);
 }
 
 TuneInput load_tune_input(const std::string& path) {

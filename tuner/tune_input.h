@@ -7,6 +7,7 @@
 
 #include "core/gltf_asset.h"
 #include "core/mesh_io.h"
+#include "tuner/attribute_plan.h"
 #include "tuner/candidate_source.h"
 
 namespace jt::tuner {
@@ -14,8 +15,10 @@ namespace jt::tuner {
 struct TuneInput {
   LoadedMesh loaded;                       // what the metrics compare against
   std::shared_ptr<const GltfAsset> asset;  // set for .glb and .gltf
-  // A fresh candidate source for one run (the asset's, or nullptr: the bare mesh's).
-  std::unique_ptr<CandidateSource> source() const;
+  // A fresh candidate source for one run (the asset's, or nullptr: the bare mesh's), with the
+  // attribute rules and the fixed bits of `grid`.
+  std::unique_ptr<CandidateSource> source(const AttributeRules& rules = {},
+                                          const codecs::EncodeOptions& base = {}) const;
 };
 
 // Throws MeshIoError naming the file.
