@@ -1,0 +1,87 @@
+// Offscreen, deterministic, supersampled renders of glTF assets and bare meshes, for scoring a tune
+// candidate against its original with an image metric (ColorVideoVDP).
+//
+// Backend: Embree 3 (CPU ray casting of primary rays), chosen over Mesa offscreen OpenGL (OSMesa or
+// EGL surfaceless on llvmpipe) because
+//  - determinism: every pixel is a pure function of its own rays. Embree only answers "which
+//    triangle does this ray hit first"; the hit point, barycentrics, texture lookups and shading are
+//    computed here in plain C++ (the hit re-derived in double precision from the triangle's corners),
+//    so neither thread count, scheduling nor Embree's SIMD width changes a byte. llvmpipe JIT-compiles
+//    shaders for the host CPU (FMA or not, vector width), and its rasterisation rules and MSAA
+//    resolve belong to the Mesa version installed, so bytes could differ between machines.
+//  - speed: the BVH over 100K triangles builds in milliseconds, and coherent primary rays traced in
+//    tiles (rtcIntersect1M) run at tens of millions per second per core; shading is done once per
+//    sample, without any fragment overdraw, and the work splits into independent tiles for TBB.
+//  - analytic checks: a ray cast is exactly "the surface seen through this sample point", so a
+//    rendered sphere can be compared with the closed form sample by sample, with no rasterisation
+//    rule, depth-buffer precision or driver state between them.
+//
+// Image formation: each pixel averages samples_per_side x samples_per_side rays through a regular
+// grid of sub-pixel centres (a box filter), in linear light; the average is clamped to [0, 1] and
+// encoded to 8-bit sRGB (IEC 61966-2-1), rounded to nearest. No tone mapping.
+//
+// Shading (all in linear RGB):
+//   base = baseColorFactor * baseColorTexture (sRGB-decoded) * COLOR_0; alpha is ignored (opaque).
+//   m = metallic, alpha = roughness^2 (factor * texture's B and G), n = the shading normal (vertex
+//   normals interpolated, perturbed by the normal map in the tangent frame; the geometric normal for
+//   primitives without NORMAL; flipped towards the viewer on the back of double-sided triangles).
+//   Key light: directional, from camera-space direction (1, 2, 3) normalised (right, up, towards
+//   the viewer), intensity E = 2/pi; hemisphere ambient about the camera's up axis, sky 1.5/pi white,
+//   ground 1.5/pi * 0x444444 (sRGB) -- the intensities of the three.js set-up of the ColorVideoVDP
+//   reference renders, with the key light fixed to the camera so every view is lit alike.
+//   Direct:  E * (n.l) * [ (1 - m) base (1 - Fd) + pi * F * D * Vis ],   n.l > 0
+//     D   = GGX: alpha^2 / (pi ((n.h)^2 (alpha^2 - 1) + 1)^2)
+//     Vis = height-correlated Smith: 0.5 / (n.l sqrt((n.v)^2 (1 - alpha^2) + alpha^2)
+//                                          + n.v sqrt((n.l)^2 (1 - alpha^2) + alpha^2))
+//     Fd  = specular * (0.04 + 0.96 (1 - v.h)^5)         (dielectric Schlick, KHR_materials_specular)
+//     Fm  = base + (1 - base) (1 - v.h)^5                 (metal Schlick)
+//     F   = (1 - m) Fd + m Fm
+//   Ambient: (1 - m) base (1 - 0.04 specular) H(n) + ((1 - m) 0.04 specular + m base) H(r),
+//     H(x) = ground + (sky - ground) (1 + x.up) / 2, r = the mirror direction of v about n (a
+//     roughness-blind environment term: the hemisphere has no detail for roughness to blur).
+//   With specular = 0 and m = 0 this is exactly Lambert: base (E max(0, n.l) + H(n)), which the
+//   analytic sphere test checks (tolerance 3/255 per channel at pixels two or more pixels inside the
+//   silhouette; silhouette area within 1% of the disc's).
+//   Background: white (the reference renders' background).
+#pragma once
+
+#include <Eigen/Core>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "render/camera.h"
+#include "render/scene.h"
+
+namespace jt::render {
+
+struct RenderSettings {
+  int samples_per_side = 2;  // 1..8; 2 (4 rays per pixel) keeps 1080p views of 100K triangles fast
+  Eigen::Vector3f background = {1, 1, 1};  // linear RGB
+};
+
+// 8-bit sRGB, rows from the top, 3 bytes per pixel.
+struct RgbImage {
+  int width = 0, height = 0;
+  std::vector<std::uint8_t> rgb;
+  const std::uint8_t* at(int x, int y) const {
+    return rgb.data() + 3 * (std::size_t(y) * std::size_t(width) + std::size_t(x));
+  }
+};
+
+// The lights and the shading model above, as constants (for tests and documentation).
+struct Lighting {
+  static Eigen::Vector3d key_direction(const Camera& cam);  // unit, from the surface towards the light
+  static constexpr double kKey = 2.0 / 3.14159265358979323846;
+  static constexpr double kSky = 1.5 / 3.14159265358979323846;
+  static double ground();  // kSky * srgb_to_linear(0x44)
+};
+
+// Renders one view. Parallel over 16x16-pixel tiles (TBB); each pixel's bytes depend only on the
+// scene, the camera and the settings. Throws std::invalid_argument on bad settings or camera size.
+RgbImage render(const Scene& scene, const Camera& camera, const RenderSettings& settings = {});
+
+// Writes the image as an 8-bit RGB PNG (core/image_codec). Throws MeshIoError naming the path.
+void write_png(const std::string& path, const RgbImage& image);
+
+}  // namespace jt::render

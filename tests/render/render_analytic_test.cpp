@@ -1,0 +1,209 @@
+// The renderer against closed forms: a Lambert sphere (silhouette area and per-pixel shading), a
+// textured quad seen head-on (checker cells at the right pixels), the viewing-condition arithmetic.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "core/gltf_asset.h"
+#include "core/primitives.h"
+#include "render/renderer.h"
+#include "support/gltf_test_assets.h"
+#include "support/test_support.h"
+
+namespace {
+
+using jt::render::Camera;
+using jt::render::Lighting;
+
+constexpr double kPi = 3.14159265358979323846;
+
+// The ray through sub-pixel sample (i, j) of pixel (x, y), as the renderer generates it.
+Eigen::Vector3d sample_dir(const Camera& cam, int x, int y, int i, int j, int ss) {
+  const double sx = (x + (i + 0.5) / ss) / cam.width * 2.0 - 1.0;
+  const double sy = 1.0 - (y + (j + 0.5) / ss) / cam.height * 2.0;
+  return (cam.forward + sx * cam.tan_half_x * cam.right + sy * cam.tan_half_y * cam.up).normalized();
+}
+
+std::uint8_t encode(double linear) {
+  return std::uint8_t(std::lround(255.0 * jt::render::linear_to_srgb(float(linear))));
+}
+
+TEST(RenderViewing, PixelsPerDegreeAndImageSide) {
+  const jt::render::Display fhd = jt::render::display_by_name("standard_fhd");
+  // 24-inch 16:9 is 0.5313 m wide: pitch 0.2767 mm, 1 / (2 atan(pitch / 1.2 m)) = 37.84 px/deg.
+  EXPECT_NEAR(fhd.width_m(), 0.53134, 1e-4);
+  EXPECT_NEAR(fhd.pixels_per_degree(), 37.84, 0.01);
+  jt::render::ViewingCondition v;
+  v.visual_angle_deg = 22;
+  EXPECT_EQ(v.image_side(), int(std::ceil(22 * fhd.pixels_per_degree() * 1.1)));
+  EXPECT_THROW(jt::render::display_by_name("tv"), std::invalid_argument);
+}
+
+TEST(RenderViewing, ViewListIsTheDocumentedOne) {
+  const auto views = jt::render::frame_views(Eigen::Vector3d::Zero(), 1.0, 6, {});
+  ASSERT_EQ(views.size(), 6u);
+  const double expected[6][2] = {{0, 0}, {90, 0}, {180, 0}, {270, 0}, {0, 90}, {0, -90}};
+  for (int k = 0; k < 6; ++k) {
+    EXPECT_EQ(views[std::size_t(k)].azimuth_deg, expected[k][0]);
+    EXPECT_EQ(views[std::size_t(k)].elevation_deg, expected[k][1]);
+  }
+  EXPECT_NEAR(views[0].forward.z(), -1.0, 1e-12);  // azimuth 0 looks at the +Z front
+  EXPECT_NEAR(views[1].forward.x(), -1.0, 1e-12);  // azimuth 90 from +X
+  EXPECT_NEAR(views[4].forward.y(), -1.0, 1e-12);  // from above
+  EXPECT_NEAR(views[5].forward.y(), 1.0, 1e-12);
+  for (const Camera& c : views) {
+    EXPECT_NEAR(c.right.dot(c.up), 0.0, 1e-12);
+    EXPECT_NEAR(c.forward.dot(c.up), 0.0, 1e-12);
+  }
+  EXPECT_EQ(jt::render::frame_views(Eigen::Vector3d::Zero(), 1.0, 14, {}).size(), 14u);
+  EXPECT_THROW(jt::render::frame_views(Eigen::Vector3d::Zero(), 1.0, 15, {}), std::invalid_argument);
+  EXPECT_THROW(jt::render::frame_views(Eigen::Vector3d::Zero(), 1.0, 0, {}), std::invalid_argument);
+}
+
+// A unit sphere of 81,920 triangles with specular 0 and metallic 0 is pure Lambert under the key
+// light and the hemisphere: radiance = albedo (E max(0, n.l) + H(n)).
+class LambertSphere : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    jt::render::Material m;
+    m.base_color_factor = {0.7f, 0.5f, 0.3f, 1.f};
+    m.metallic = 0;
+    m.roughness = 1;
+    m.specular = 0;
+    scene_ = new jt::render::Scene(jt::render::build_scene(jt::make_icosphere(1.0, 6), "sphere", m));
+  }
+  static void TearDownTestSuite() {
+    delete scene_;
+    scene_ = nullptr;
+  }
+  static jt::render::Scene* scene_;
+};
+jt::render::Scene* LambertSphere::scene_ = nullptr;
+
+TEST_F(LambertSphere, SilhouetteAreaMatchesTheDisc) {
+  jt::render::ViewingCondition v;
+  v.visual_angle_deg = 10;  // ~380 px across: the polygon's shortfall from the disc stays small
+  const Camera cam = jt::render::frame_camera(scene_->center, scene_->radius, {30, 20}, v);
+  jt::render::RenderSettings one;
+  one.samples_per_side = 1;
+  one.background = {0, 0, 0};
+  const jt::render::RgbImage img = jt::render::render(*scene_, cam, one);
+  std::size_t covered = 0;
+  for (std::size_t p = 0; p < img.rgb.size(); p += 3)
+    covered += (img.rgb[p] | img.rgb[p + 1] | img.rgb[p + 2]) != 0;
+  // The silhouette of a sphere seen from where it subtends 2a is a circle of tangent radius tan(a),
+  // i.e. width / (2 (1 + 2 margin)) pixels.
+  const double r_px = cam.width / (2.0 * (1.0 + 2.0 * v.margin));
+  const double disc = kPi * r_px * r_px;
+  EXPECT_NEAR(double(covered) / disc, 1.0, 0.01) << covered << " of " << disc;
+}
+
+TEST_F(LambertSphere, ShadingMatchesTheClosedForm) {
+  jt::render::ViewingCondition v;
+  v.visual_angle_deg = 8;
+  for (const jt::render::ViewDirection dir : {jt::render::ViewDirection{0, 0}, {135, 30}, {0, 90}}) {
+    const Camera cam = jt::render::frame_camera(scene_->center, scene_->radius, dir, v);
+    const jt::render::RenderSettings settings;  // 2 x 2 samples
+    const int ss = settings.samples_per_side;
+    const jt::render::RgbImage img = jt::render::render(*scene_, cam, settings);
+    const Eigen::Vector3d l = Lighting::key_direction(cam);
+    const double albedo[3] = {0.7, 0.5, 0.3};
+    const double r_px = cam.width / (2.0 * (1.0 + 2.0 * v.margin));
+    int checked = 0, worst = 0;
+    for (int y = 0; y < cam.height; ++y)
+      for (int x = 0; x < cam.width; ++x) {
+        if (std::hypot(x + 0.5 - cam.width / 2.0, y + 0.5 - cam.height / 2.0) > r_px - 2) continue;
+        double sum[3] = {0, 0, 0};
+        for (int j = 0; j < ss; ++j)
+          for (int i = 0; i < ss; ++i) {
+            // Ray-sphere intersection, unit sphere at the origin.
+            const Eigen::Vector3d d = sample_dir(cam, x, y, i, j, ss), o = cam.eye;
+            const double b = o.dot(d), c = o.squaredNorm() - 1.0, disc = b * b - c;
+            ASSERT_GE(disc, 0.0);
+            const Eigen::Vector3d n = (o + (-b - std::sqrt(disc)) * d).normalized();
+            const double h =
+                Lighting::ground() + (Lighting::kSky - Lighting::ground()) * 0.5 * (1 + n.dot(cam.up));
+            const double e = Lighting::kKey * std::max(0.0, n.dot(l)) + h;
+            for (int k = 0; k < 3; ++k) sum[k] += albedo[k] * e;
+          }
+        for (int k = 0; k < 3; ++k) {
+          const int diff = std::abs(int(img.at(x, y)[k]) - int(encode(sum[k] / (ss * ss))));
+          worst = std::max(worst, diff);
+        }
+        ++checked;
+      }
+    EXPECT_GT(checked, 20000);
+    // Tolerance 3/255: what 81,920 flat facets with interpolated normals leave of the sphere's shading.
+    EXPECT_LE(worst, 3) << "view azimuth " << dir.azimuth_deg << " elevation " << dir.elevation_deg;
+  }
+}
+
+// textured_quad with its material made Lambert-only (metallic 0 already; specular 0 added), seen
+// head-on: every pixel is texel * (E n.l + H(n)) with n = view direction.
+TEST(RenderTexture, QuadHeadOnShowsTheCheckerAtTheRightPixels) {
+  jt::test::TempDir dir;
+  jt::GltfAsset asset = jt::read_gltf_asset(jt::test::textured_quad(dir.path()).path.string());
+  asset.doc["materials"][0]["extensions"]["KHR_materials_specular"]["specularFactor"] = 0.0;
+  const jt::render::Scene scene = jt::render::build_scene(
+      asset, [&](std::size_t i) -> const jt::PrimitiveGeometry& { return asset.primitives[i].geometry; },
+      jt::render::load_materials(asset));
+  jt::render::ViewingCondition v;
+  v.visual_angle_deg = 12;
+  const Camera cam = jt::render::frame_camera(scene.center, scene.radius, {0, 0}, v);
+  const jt::render::RgbImage img = jt::render::render(scene, cam);
+  // Head-on: n = (0, 0, 1) = towards the camera, so n.l = 3 / sqrt(14) and n.up = 0.
+  const double gain = Lighting::kKey * 3.0 / std::sqrt(14.0) + 0.5 * (Lighting::kSky + Lighting::ground());
+  const auto& lut = jt::render::srgb_to_linear_table();
+  const double dist = (cam.eye - scene.center).norm();
+  int checked = 0, worst = 0;
+  for (int y = 0; y < img.height; ++y)
+    for (int x = 0; x < img.width; ++x) {
+      // The quad point under the pixel centre, and from it the texel (TEXCOORD_0 = (x, 1 - y)).
+      const double px = 0.5 + ((x + 0.5) / img.width * 2 - 1) * cam.tan_half_x * dist;
+      const double py = 0.5 + (1 - (y + 0.5) / img.height * 2) * cam.tan_half_y * dist;
+      const double tx = px * 64, ty = (1 - py) * 64;
+      // Skip pixels whose footprint (half a pixel, a fraction of a texel here) comes within 1.5
+      // texels of a cell border: bilinear filtering blends the two colours there.
+      const double fx = std::fmod(tx, 8.0), fy = std::fmod(ty, 8.0);
+      if (px < 0 || px > 1 || py < 0 || py > 1 || fx < 1.5 || fx > 6.5 || fy < 1.5 || fy > 6.5) continue;
+      const bool a = ((int(tx) / 8) + (int(ty) / 8)) % 2 == 0;
+      const std::uint8_t* texel = a ? jt::test::kCheckerA : jt::test::kCheckerB;
+      for (int k = 0; k < 3; ++k)
+        worst = std::max(worst, std::abs(int(img.at(x, y)[k]) - int(encode(lut[texel[k]] * gain))));
+      ++checked;
+    }
+  EXPECT_GT(checked, img.width * img.height / 8);  // the cell interiors are ~16% of the image
+  // Tolerance 1/255: the same texel everywhere in a cell, so only rounding is left.
+  EXPECT_LE(worst, 1);
+}
+
+TEST(RenderTexture, SingleSidedQuadIsCulledFromBehindAndDoubleSidedIsNot) {
+  jt::test::TempDir dir;
+  jt::GltfAsset asset = jt::read_gltf_asset(jt::test::textured_quad(dir.path()).path.string());
+  const auto geometry = [&](std::size_t i) -> const jt::PrimitiveGeometry& {
+    return asset.primitives[i].geometry;
+  };
+  jt::render::ViewingCondition v;
+  v.visual_angle_deg = 5;
+  jt::render::Scene single = jt::render::build_scene(asset);
+  const Camera back = jt::render::frame_camera(single.center, single.radius, {180, 0}, v);
+  const jt::render::RgbImage culled = jt::render::render(single, back);
+  for (std::uint8_t b : culled.rgb) ASSERT_EQ(b, 255);
+  asset.doc["materials"][0]["doubleSided"] = true;
+  const jt::render::Scene twice = jt::render::build_scene(asset, geometry);
+  const jt::render::RgbImage seen = jt::render::render(twice, back);
+  const std::uint8_t* centre = seen.at(seen.width / 2, seen.height / 2);
+  EXPECT_LT(int(centre[0]) + centre[1] + centre[2], 3 * 250);
+}
+
+TEST(RenderTexture, UndecodableImagesFallBackToTheFactorWithAWarning) {
+  jt::test::TempDir dir;
+  jt::GltfAsset asset = jt::read_gltf_asset(jt::test::textured_quad(dir.path()).path.string());
+  asset.images[0].mime = "image/ktx2";
+  const jt::render::Scene scene = jt::render::build_scene(asset);
+  ASSERT_EQ(scene.warnings.size(), 1u);
+  EXPECT_NE(scene.warnings[0].find("image 0"), std::string::npos) << scene.warnings[0];
+  EXPECT_FALSE(scene.materials->materials[0].base_color.valid());
+}
+
+}  // namespace
