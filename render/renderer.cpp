@@ -125,7 +125,7 @@ V3 shade(const Scene& s, const ViewLights& lights, const Eigen::Vector3d& eye, c
     const float d = a2 / (kPi * q * q);
     const float vis =
         0.5f / (nl * std::sqrt(nv * nv * (1.f - a2) + a2) + nv * std::sqrt(nl * nl * (1.f - a2) + a2));
-    const float f5 = std::pow(1.f - vh, 5.f);
+    const float f1 = 1.f - vh, f2 = f1 * f1, f5 = f2 * f2 * f1;
     const float fd = spec * (0.04f + 0.96f * f5);
     const V3 fm = base + (V3::Ones() - base) * f5;
     const V3 f = V3::Constant((1.f - metallic) * fd) + metallic * fm;
@@ -139,7 +139,37 @@ V3 shade(const Scene& s, const ViewLights& lights, const Eigen::Vector3d& eye, c
   return out;
 }
 
-std::uint8_t encode(float linear) { return std::uint8_t(std::lround(255.f * linear_to_srgb(linear))); }
+// 8-bit sRGB by search in the linear values where the rounded code changes: exactly
+// round(255 * srgb(linear)) without a pow per channel per pixel.
+struct SrgbEncoder {
+  float threshold[256];  // threshold[k]: the smallest linear value encoded as k (k >= 1)
+  SrgbEncoder() {
+    threshold[0] = -1e30f;
+    for (int k = 1; k < 256; ++k) {
+      // Bisection on the encoder itself, so the table agrees with linear_to_srgb + rounding.
+      float lo = 0.f, hi = 1.f;
+      for (int it = 0; it < 60; ++it) {
+        const float mid = 0.5f * (lo + hi);
+        if (std::lround(255.f * linear_to_srgb(mid)) >= k)
+          hi = mid;
+        else
+          lo = mid;
+      }
+      threshold[k] = hi;
+    }
+  }
+  std::uint8_t operator()(float linear) const {
+    int k = 0;
+    for (int step = 128; step > 0; step >>= 1)
+      if (threshold[k + step] <= linear) k += step;
+    return std::uint8_t(k);
+  }
+};
+
+const SrgbEncoder& encoder() {
+  static const SrgbEncoder e;
+  return e;
+}
 
 }  // namespace
 
@@ -175,6 +205,7 @@ RgbImage render(const Scene& scene, const Camera& cam, const RenderSettings& set
   const Eigen::Vector3f bg = settings.background;
   const Eigen::Vector3f org = cam.eye.cast<float>();
   const float inv_ss = 1.f / float(ss);
+  const SrgbEncoder& encode = encoder();
 
   tbb::parallel_for(tbb::blocked_range<int>(0, tiles_x * tiles_y), [&](const tbb::blocked_range<int>& range) {
     std::vector<RTCRayHit>& rays = buffers.local();

@@ -1,0 +1,74 @@
+// Rendering speed (render/renderer.h): a 100K-triangle view at 1080p (1920 x 1080), untextured and
+// textured, 2 x 2 and 3 x 3 supersampling; scene building (the per-candidate cost before rendering);
+// a default-condition view (916 x 916) of ../shared/assets/Duck.glb when present.
+#include <benchmark/benchmark.h>
+
+#include <memory>
+
+#include "core/gltf_asset.h"
+#include "core/primitives.h"
+#include "render/renderer.h"
+#include "support/gltf_test_assets.h"
+#include "support/test_support.h"
+
+namespace {
+
+// 2 * 320 * 160 = 102,400 triangles.
+const jt::Mesh& torus() {
+  static const jt::Mesh m = jt::make_torus(1.0, 0.35, 320, 160);
+  return m;
+}
+
+// A 1920 x 1080 camera on the scene, the object spanning the image height as in a close-up.
+jt::render::Camera hd_camera(const jt::render::Scene& s, const jt::render::ViewDirection& dir) {
+  jt::render::ViewingCondition v;
+  v.visual_angle_deg = 1080 / v.display.pixels_per_degree() / (1 + 2 * v.margin);
+  jt::render::Camera cam = jt::render::frame_camera(s.center, s.radius, dir, v);
+  cam.width = 1920;
+  cam.height = 1080;
+  cam.tan_half_x = cam.tan_half_y * 1920.0 / 1080.0;
+  return cam;
+}
+
+void BM_RenderTorus100K_1080p(benchmark::State& state) {
+  const jt::render::Scene scene = jt::render::build_scene(torus(), "torus");
+  const jt::render::Camera cam = hd_camera(scene, {30, 40});
+  jt::render::RenderSettings settings;
+  settings.samples_per_side = int(state.range(0));
+  for (auto _ : state) benchmark::DoNotOptimize(jt::render::render(scene, cam, settings).rgb.data());
+  state.counters["triangles"] = double(scene.num_triangles());
+  state.counters["rays"] = 1920.0 * 1080 * settings.samples_per_side * settings.samples_per_side;
+}
+BENCHMARK(BM_RenderTorus100K_1080p)->Arg(2)->Arg(3)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+// textured_grid(224): 100,352 triangles with the checker texture, seen obliquely.
+void BM_RenderTexturedGrid100K_1080p(benchmark::State& state) {
+  jt::test::TempDir dir;
+  const jt::GltfAsset asset = jt::read_gltf_asset(jt::test::textured_grid(dir.path(), 224).path.string());
+  const jt::render::Scene scene = jt::render::build_scene(asset);
+  const jt::render::Camera cam = hd_camera(scene, {20, 10});
+  for (auto _ : state) benchmark::DoNotOptimize(jt::render::render(scene, cam).rgb.data());
+  state.counters["triangles"] = double(scene.num_triangles());
+}
+BENCHMARK(BM_RenderTexturedGrid100K_1080p)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+void BM_BuildScene100K(benchmark::State& state) {
+  for (auto _ : state) benchmark::DoNotOptimize(jt::render::build_scene(torus(), "torus").accel.get());
+}
+BENCHMARK(BM_BuildScene100K)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+void BM_RenderDuckDefaultView(benchmark::State& state) {
+  const auto path = jt::test::shared_dir() / "assets" / "Duck.glb";
+  if (jt::test::shared_dir().empty() || !std::filesystem::exists(path))
+    return state.SkipWithError("../shared/assets/Duck.glb is absent");
+  const jt::GltfAsset asset = jt::read_gltf_asset(path.string());
+  const jt::render::Scene scene = jt::render::build_scene(asset);
+  const jt::render::Camera cam = jt::render::frame_camera(scene.center, scene.radius, {0, 0}, {});
+  for (auto _ : state) benchmark::DoNotOptimize(jt::render::render(scene, cam).rgb.data());
+  state.counters["side"] = cam.width;
+}
+BENCHMARK(BM_RenderDuckDefaultView)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+}  // namespace
+
+BENCHMARK_MAIN();
