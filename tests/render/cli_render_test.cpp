@@ -1,0 +1,71 @@
+// jodtune render: the PNG files, the --json object, meshes as well as assets, and bad input.
+#include <gtest/gtest.h>
+
+#include <nlohmann/json.hpp>
+
+#include "core/file_bytes.h"
+#include "core/image_codec.h"
+#include "core/mesh_io.h"
+#include "core/primitives.h"
+#include "support/gltf_test_assets.h"
+#include "support/test_support.h"
+
+namespace {
+
+TEST(CliRender, WritesEachViewAndDescribesItInJson) {
+  jt::test::TempDir dir;
+  const std::string asset = jt::test::textured_grid(dir.path(), 4).path.string();
+  const std::string out = (dir.path() / "views").string();
+  const jt::test::CliResult r = jt::test::run_jodtune(
+      {"render", asset, "--out-dir", out, "--views", "3", "--visual-angle", "5", "--json"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const nlohmann::json j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["file"], asset);
+  EXPECT_GE(j["seconds"].get<double>(), 0.0);
+  ASSERT_EQ(j["views"].size(), 3u);
+  const double az[3] = {0, 90, 180};
+  for (std::size_t k = 0; k < 3; ++k) {
+    const nlohmann::json& v = j["views"][k];
+    EXPECT_EQ(v["png"], out + "/textured_grid_view" + std::to_string(k) + ".png");
+    EXPECT_EQ(v["azimuth"].get<double>(), az[k]);
+    EXPECT_EQ(v["elevation"].get<double>(), 0.0);
+    // 5 degrees at 37.84 px/deg with 5% margins: ceil(208.1) = 209.
+    EXPECT_EQ(v["width"], 209);
+    const jt::Image8 img = jt::read_image_file(v["png"].get<std::string>());
+    EXPECT_EQ(img.width, 209);
+    EXPECT_EQ(img.height, v["height"].get<int>());
+    EXPECT_EQ(img.channels, 3);
+  }
+  // The same command again writes the same bytes.
+  const std::string first = jt::read_file_bytes(out + "/textured_grid_view0.png");
+  ASSERT_EQ(jt::test::run_jodtune({"render", asset, "--out-dir", out, "--views", "1", "--visual-angle", "5"})
+                .exit_code,
+            0);
+  EXPECT_EQ(jt::read_file_bytes(out + "/textured_grid_view0.png"), first);
+}
+
+TEST(CliRender, RendersBareMeshes) {
+  jt::test::TempDir dir;
+  const std::string mesh = (dir.path() / "ball.obj").string();
+  jt::save_mesh(jt::make_icosphere(2.0, 3), mesh);
+  const jt::test::CliResult r = jt::test::run_jodtune(
+      {"render", mesh, "--out-dir", dir.path().string(), "--views", "1", "--visual-angle", "4"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_TRUE(std::filesystem::exists(dir.path() / "ball_view0.png"));
+}
+
+TEST(CliRender, BadInputIsOneLineNamingTheFile) {
+  jt::test::TempDir dir;
+  const std::string bad = dir.write("broken.glb", "glTF\x02\0\0\0garbage").string();
+  const jt::test::CliResult r = jt::test::run_jodtune({"render", bad, "--out-dir", dir.path().string()});
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_NE(r.err.find("broken.glb"), std::string::npos) << r.err;
+  EXPECT_EQ(r.err.find('\n'), r.err.size() - 1) << r.err;
+  EXPECT_TRUE(r.out.empty());
+  const jt::test::CliResult missing =
+      jt::test::run_jodtune({"render", (dir.path() / "none.glb").string(), "--out-dir", dir.path().string()});
+  EXPECT_EQ(missing.exit_code, 1);
+  EXPECT_NE(missing.err.find("none.glb"), std::string::npos) << missing.err;
+}
+
+}  // namespace
