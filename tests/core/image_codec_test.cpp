@@ -5,12 +5,14 @@
 #include <gtest/gtest.h>
 #include <jpeglib.h>
 #include <png.h>
+#include <webp/encode.h>
 
 #include <csetjmp>
 #include <cstdio>
 #include <string>
 #include <vector>
 
+#include "core/crc32.h"
 #include "core/file_bytes.h"
 #include "core/mesh_io.h"
 #include "support/gltf_test_assets.h"
@@ -152,6 +154,21 @@ TEST(ImageCodec, DecodesJpeg) {
   EXPECT_NEAR(img.at(7, 3)[2], 50, 3);
 }
 
+TEST(ImageCodec, DecodesLosslessWebp) {
+  std::vector<std::uint8_t> rgb;
+  for (int i = 0; i < 6 * 4 * 3; ++i) rgb.push_back(std::uint8_t(i * 11));
+  std::uint8_t* out = nullptr;
+  const std::size_t size = WebPEncodeLosslessRGB(rgb.data(), 6, 4, 6 * 3, &out);
+  ASSERT_GT(size, 0u);
+  const std::string bytes(reinterpret_cast<const char*>(out), size);
+  WebPFree(out);
+  const jt::Image8 img = jt::decode_image(bytes, "tex.webp");
+  EXPECT_EQ(img.width, 6);
+  EXPECT_EQ(img.height, 4);
+  EXPECT_EQ(img.channels, 3);
+  EXPECT_EQ(img.pixels, rgb);
+}
+
 TEST(ImageCodec, BadInputIsOneLineNamingTheImage) {
   const std::string png = jt::test::checker_png();
   const std::string cases[] = {png.substr(0, png.size() / 2), std::string("\xff\xd8\xff\xe0garbage", 11),
@@ -173,7 +190,7 @@ TEST(ImageCodec, RefusesAHeaderItsFileCannotBack) {
   std::string png = libpng_encode(1, 1, 8, PNG_COLOR_TYPE_RGB, {1, 2, 3});
   const unsigned char side[4] = {0x00, 0x00, 0x75, 0x30};
   for (int k = 0; k < 4; ++k) png[16 + k] = png[20 + k] = char(side[k]);
-  const std::uint32_t crc = std::uint32_t(crc32(0, reinterpret_cast<const Bytef*>(png.data() + 12), 17));
+  const std::uint32_t crc = jt::crc32(std::string_view(png).substr(12, 17));
   for (int k = 0; k < 4; ++k) png[29 + k] = char((crc >> (24 - 8 * k)) & 0xff);
   EXPECT_THROW(jt::decode_image(png, "huge.png"), jt::MeshIoError);
 }

@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "core/gltf_asset.h"
+#include "core/image_codec.h"
 #include "core/primitives.h"
 #include "render/renderer.h"
 #include "support/gltf_test_assets.h"
@@ -138,43 +139,110 @@ TEST_F(LambertSphere, ShadingMatchesTheClosedForm) {
   }
 }
 
-// textured_quad with its material made Lambert-only (metallic 0 already; specular 0 added), seen
-// head-on: every pixel is texel * (E n.l + H(n)) with n = view direction.
-TEST(RenderTexture, QuadHeadOnShowsTheCheckerAtTheRightPixels) {
-  jt::test::TempDir dir;
-  jt::GltfAsset asset = jt::read_gltf_asset(jt::test::textured_quad(dir.path()).path.string());
+// A unit-square asset of the textured family (z = 0, facing +z, TEXCOORD_0 = (x, 1 - y)) made
+// Lambert-only (metallic 0 already; specular 0 added) and seen head-on from azimuth 0: every pixel is
+// texel * (E max(0, n.l) + H(n)), with n the surface's (possibly normal-mapped) normal. `texel_uv`
+// maps TEXCOORD_0 to the base colour texture's UV. Returns the worst channel error over pixels
+// whose sample footprint stays 1.5 texels inside a checker cell; `checked` counts them.
+struct HeadOn {
+  int worst = 0, checked = 0, pixels = 0;
+};
+template <typename TexelUv>
+HeadOn render_head_on(jt::GltfAsset& asset, const Eigen::Vector3d& normal, TexelUv texel_uv) {
   asset.doc["materials"][0]["extensions"]["KHR_materials_specular"]["specularFactor"] = 0.0;
-  const jt::render::Scene scene = jt::render::build_scene(
-      asset, [&](std::size_t i) -> const jt::PrimitiveGeometry& { return asset.primitives[i].geometry; },
-      jt::render::load_materials(asset));
+  const jt::render::Scene scene = jt::render::build_scene(asset);
+  EXPECT_TRUE(scene.warnings.empty());
   jt::render::ViewingCondition v;
   v.visual_angle_deg = 12;
   const Camera cam = jt::render::frame_camera(scene.center, scene.radius, {0, 0}, v);
   const jt::render::RgbImage img = jt::render::render(scene, cam);
-  // Head-on: n = (0, 0, 1) = towards the camera, so n.l = 3 / sqrt(14) and n.up = 0.
-  const double gain = Lighting::kKey * 3.0 / std::sqrt(14.0) + 0.5 * (Lighting::kSky + Lighting::ground());
+  const Eigen::Vector3d n = normal.normalized();
+  const double gain = Lighting::kKey * std::max(0.0, n.dot(Lighting::key_direction(cam))) +
+                      Lighting::ground() + (Lighting::kSky - Lighting::ground()) * 0.5 * (1 + n.dot(cam.up));
   const auto& lut = jt::render::srgb_to_linear_table();
   const double dist = (cam.eye - scene.center).norm();
-  int checked = 0, worst = 0;
+  HeadOn out;
+  out.pixels = img.width * img.height;
   for (int y = 0; y < img.height; ++y)
     for (int x = 0; x < img.width; ++x) {
-      // The quad point under the pixel centre, and from it the texel (TEXCOORD_0 = (x, 1 - y)).
-      const double px = 0.5 + ((x + 0.5) / img.width * 2 - 1) * cam.tan_half_x * dist;
-      const double py = 0.5 + (1 - (y + 0.5) / img.height * 2) * cam.tan_half_y * dist;
-      const double tx = px * 64, ty = (1 - py) * 64;
-      // Skip pixels whose footprint (half a pixel, a fraction of a texel here) comes within 1.5
-      // texels of a cell border: bilinear filtering blends the two colours there.
+      // The quad point under the pixel centre, and from it the texel.
+      const double px = scene.center.x() + ((x + 0.5) / img.width * 2 - 1) * cam.tan_half_x * dist;
+      const double py = scene.center.y() + (1 - (y + 0.5) / img.height * 2) * cam.tan_half_y * dist;
+      if (px < 0 || px > 1 || py < 0 || py > 1) continue;
+      const Eigen::Vector2d uv = texel_uv(Eigen::Vector2d(px, 1 - py));
+      const double tx = uv.x() * 64 - 64 * std::floor(uv.x()), ty = uv.y() * 64 - 64 * std::floor(uv.y());
+      // Within 1.5 texels of a cell border bilinear filtering blends the two colours; the pixel's
+      // footprint is a fraction of a texel here (times the transform's scale).
       const double fx = std::fmod(tx, 8.0), fy = std::fmod(ty, 8.0);
-      if (px < 0 || px > 1 || py < 0 || py > 1 || fx < 1.5 || fx > 6.5 || fy < 1.5 || fy > 6.5) continue;
+      if (fx < 1.5 || fx > 6.5 || fy < 1.5 || fy > 6.5) continue;
       const bool a = ((int(tx) / 8) + (int(ty) / 8)) % 2 == 0;
       const std::uint8_t* texel = a ? jt::test::kCheckerA : jt::test::kCheckerB;
       for (int k = 0; k < 3; ++k)
-        worst = std::max(worst, std::abs(int(img.at(x, y)[k]) - int(encode(lut[texel[k]] * gain))));
-      ++checked;
+        out.worst = std::max(out.worst, std::abs(int(img.at(x, y)[k]) - int(encode(lut[texel[k]] * gain))));
+      ++out.checked;
     }
-  EXPECT_GT(checked, img.width * img.height / 8);  // the cell interiors are ~16% of the image
+  return out;
+}
+
+TEST(RenderTexture, QuadHeadOnShowsTheCheckerAtTheRightPixels) {
+  jt::test::TempDir dir;
+  jt::GltfAsset asset = jt::read_gltf_asset(jt::test::textured_quad(dir.path()).path.string());
+  const HeadOn r =
+      render_head_on(asset, Eigen::Vector3d::UnitZ(), [](const Eigen::Vector2d& uv) { return uv; });
+  EXPECT_GT(r.checked, r.pixels / 8);  // the cell interiors are ~16% of the image
   // Tolerance 1/255: the same texel everywhere in a cell, so only rounding is left.
-  EXPECT_LE(worst, 1);
+  EXPECT_LE(r.worst, 1);
+}
+
+TEST(RenderTexture, TextureTransformMovesTheChecker) {
+  jt::test::TempDir dir;
+  jt::GltfAsset asset = jt::read_gltf_asset(jt::test::texture_transform_material(dir.path()).path.string());
+  // KHR_texture_transform {offset [0.25, 0.5], rotation 0.3, scale [2, 2]}: uv' = T R S uv.
+  const double c = std::cos(0.3), s = std::sin(0.3);
+  const HeadOn r = render_head_on(asset, Eigen::Vector3d::UnitZ(), [&](const Eigen::Vector2d& uv) {
+    return Eigen::Vector2d(c * 2 * uv.x() + s * 2 * uv.y() + 0.25, -s * 2 * uv.x() + c * 2 * uv.y() + 0.5);
+  });
+  EXPECT_GT(r.checked, r.pixels / 10);
+  EXPECT_LE(r.worst, 1);
+}
+
+// A constant normal map (218, 128, 218) tilts the normal 45 degrees towards the tangent, +x here
+// (u grows with x), and the quad has no TANGENT, so this checks the generated tangent frame.
+TEST(RenderTexture, NormalMapTiltsTheNormalAlongTheGeneratedTangent) {
+  jt::test::TempDir dir;
+  jt::GltfAsset asset = jt::read_gltf_asset(jt::test::textured_quad(dir.path()).path.string());
+  ASSERT_EQ(asset.primitives[0].geometry.find("TANGENT"), nullptr);
+  jt::Image8 flat{4, 4, 3, {}};
+  for (int i = 0; i < 16; ++i) flat.pixels.insert(flat.pixels.end(), {218, 128, 218});
+  jt::AssetImage img;
+  img.bytes = jt::encode_png(flat, "normal map");
+  img.mime = "image/png";
+  img.width = img.height = 4;
+  asset.images.push_back(img);
+  asset.doc["images"].push_back({{"mimeType", "image/png"}});
+  asset.doc["textures"].push_back({{"source", asset.images.size() - 1}});
+  asset.doc["materials"][0]["normalTexture"] = {{"index", asset.doc["textures"].size() - 1}};
+  const double t = 2 * 218 / 255.0 - 1, b = 2 * 128 / 255.0 - 1;
+  // Tangent +x, bitangent along +v = -y, normal +z.
+  const HeadOn r =
+      render_head_on(asset, Eigen::Vector3d(t, -b, t), [](const Eigen::Vector2d& uv) { return uv; });
+  EXPECT_GT(r.checked, r.pixels / 8);
+  EXPECT_LE(r.worst, 1);
+}
+
+TEST(RenderTexture, VertexColoursMultiplyTheBaseColour) {
+  jt::Mesh m = jt::make_icosphere(1.0, 3);
+  m.colors.assign(m.positions.size(), Eigen::Vector3f(1.f, 0.f, 0.f));
+  const jt::render::Scene scene = jt::render::build_scene(m, "red ball");
+  jt::render::ViewingCondition v;
+  v.visual_angle_deg = 4;
+  const jt::render::RgbImage img =
+      jt::render::render(scene, jt::render::frame_camera(scene.center, scene.radius, {0, 0}, v));
+  const std::uint8_t* c = img.at(img.width / 2, img.height / 2);
+  EXPECT_GT(c[0], 100);
+  // Green and blue come from the dielectric specular only (white, 4%).
+  EXPECT_LT(c[1], 80);
+  EXPECT_EQ(c[1], c[2]);
 }
 
 TEST(RenderTexture, SingleSidedQuadIsCulledFromBehindAndDoubleSidedIsNot) {
