@@ -6,9 +6,10 @@
 // angle, so its bounding sphere is `visual_angle * ppd` pixels across, and the square image adds
 // `margin` of that diameter on every side.
 //
-// Camera: perspective, its vertical and horizontal field of view equal to the image's own visual angle
-// on the display, so the perspective is the one a viewer at that distance would see; the eye is at
-// the distance where the bounding sphere subtends the visual angle (r / sin(angle / 2)).
+// Camera: perspective, square, with the eye where the bounding sphere subtends the visual angle
+// (distance r / sin(angle / 2)); the field of view adds the margin to the sphere's silhouette
+// (tan(fov / 2) = tan(angle / 2) (1 + 2 margin)), which makes it, to within a fraction of a degree,
+// the image's own visual angle on the display: the perspective a viewer at that distance would see.
 #pragma once
 
 #include <Eigen/Core>

@@ -9,9 +9,12 @@
 //    so neither thread count, scheduling nor Embree's SIMD width changes a byte. llvmpipe JIT-compiles
 //    shaders for the host CPU (FMA or not, vector width), and its rasterisation rules and MSAA
 //    resolve belong to the Mesa version installed, so bytes could differ between machines.
-//  - speed: the BVH over 100K triangles builds in milliseconds, and coherent primary rays traced in
-//    tiles (rtcIntersect1M) run at tens of millions per second per core; shading is done once per
-//    sample, without any fragment overdraw, and the work splits into independent tiles for TBB.
+//  - speed: the BVH over 100K triangles builds in tens of milliseconds, coherent primary rays are
+//    traced a tile at a time (rtcIntersect1M), shading runs once per sample with no overdraw, and
+//    the work splits into independent tiles for TBB. Measured (tests/bench/bench_render): a
+//    100K-triangle 1920x1080 view with 2x2 samples costs about 0.35 s of CPU (0.2 s of it shading,
+//    the rest Embree), i.e. under 0.2 s on two free cores; 0.4-0.8 s wall while two other builds
+//    shared the two cores.
 //  - analytic checks: a ray cast is exactly "the surface seen through this sample point", so a
 //    rendered sphere can be compared with the closed form sample by sample, with no rasterisation
 //    rule, depth-buffer precision or driver state between them.
