@@ -29,6 +29,7 @@ include(cmake/JodtuneModule.cmake)
 # Dependencies point one way: tuner -> lod/codecs/metric/retarget -> core.
 add_subdirectory(core)
 add_subdirectory(metric)
+add_subdirectory(metric/cvvdp)
 add_subdirectory(codecs)
 add_subdirectory(lod)
 add_subdirectory(retarget)
@@ -37,7 +38,7 @@ add_subdirectory(tuner)
 # The project's code as one library target, for the program, the tests and the examples.
 add_library(jodtune_lib INTERFACE)
 target_link_libraries(jodtune_lib INTERFACE jodtune_tuner jodtune_lod jodtune_codecs
-                                            jodtune_metric jodtune_retarget jodtune_core)
+                                            jodtune_metric jodtune_cvvdp jodtune_retarget jodtune_core)
 
 add_subdirectory(cli)
 

@@ -1,0 +1,79 @@
+// ColorVideoVDP (Mantiuk et al., SIGGRAPH 2024) on still images: the visible difference between a
+// reference and a test image shown on a given display, in JOD (10 = indistinguishable; one JOD less =
+// the reference preferred by 75% of observers). Follows the reference implementation
+// (gfxdisp/ColorVideoVDP, v0.5.x) with its calibrated parameters (metric/cvvdp/data): an image is a
+// one-frame video, so only the sustained achromatic, red-green and yellow-violet channels exist.
+#pragma once
+
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace jt::metric::cvvdp {
+
+// A display and how it is seen: geometry gives the pixels per degree of visual angle, photometry
+// turns display-encoded sRGB values into the light that reaches the eye.
+struct DisplayModel {
+  std::string name;       // key in display_models.json, e.g. "standard_fhd"
+  std::string full_name;  // the json's description
+  int width_px = 0, height_px = 0;
+  double diagonal_inches = 0;   // 0 when the model gives a field of view instead
+  double fov_diagonal_deg = 0;  // 0 when the model gives a diagonal size instead
+  double distance_m = 0;        // viewing distance
+  double fixed_ppd = 0;         // > 0 when the model states its pixels per degree outright
+  double peak_luminance = 0;    // cd/m^2
+  double contrast = 1000;       // peak / black
+  double ambient_lux = 0;       // illuminance falling on the screen
+  double reflectivity = 0.005;  // k_refl: the share of ambient light the panel reflects
+  std::string eotf = "sRGB";    // only sRGB is supported by this port
+
+  // Pixels per degree at the centre of the screen.
+  double pixels_per_degree() const;
+  // Emitted black level and reflected ambient light, both cd/m^2.
+  double black_level() const { return peak_luminance / contrast; }
+  double reflected_light() const;
+};
+
+// A display model of the reference's display_models.json (at least standard_fhd, standard_4k);
+// std::runtime_error naming the known models for any other name.
+DisplayModel display_model(const std::string& name);
+std::vector<std::string> display_model_names();
+
+// Display-encoded (sRGB) values in [0, 1], row-major, 3 per pixel (values outside are clamped, as the
+// reference does).
+struct Image {
+  int width = 0, height = 0;
+  std::vector<float> rgb;
+};
+
+// Quality per channel (achromatic, red-green, yellow-violet) and per band (finest first, the base
+// band last), before the per-band weights and pooling; useful to see where a difference comes from.
+struct Result {
+  double jod = 10;
+  double pooled = 0;                            // the pooled difference that the JOD regression maps to `jod`
+  std::vector<double> band_frequencies_cpd;     // spatial frequency of each band (base band: 0.1)
+  std::vector<std::vector<double>> q_per_band;  // [channel][band]
+};
+
+// The reference side of a comparison: its pyramid, backgrounds and CSF sensitivities are computed
+// once, then any number of test images of the same size are compared against it.
+class Reference {
+ public:
+  Reference(const Image& reference, const DisplayModel& display);
+  ~Reference();
+  Reference(Reference&&) noexcept;
+  Reference& operator=(Reference&&) noexcept;
+
+  // std::invalid_argument when `test` does not have the reference's size.
+  Result compare(const Image& test) const;
+  int width() const;
+  int height() const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+Result cvvdp(const Image& reference, const Image& test, const DisplayModel& display);
+
+}  // namespace jt::metric::cvvdp
