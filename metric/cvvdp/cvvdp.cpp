@@ -4,6 +4,7 @@
 // (the base band skips masking) -> p-norms over pixels, bands and channels -> JOD.
 #include "metric/cvvdp/cvvdp.h"
 
+#include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
 
 #include <algorithm>
@@ -12,6 +13,7 @@
 #include <cstdlib>
 #include <stdexcept>
 
+#include "metric/cvvdp/fast_math.h"
 #include "metric/cvvdp/parameters.h"
 #include "metric/cvvdp/pyramid.h"
 
@@ -24,7 +26,9 @@ namespace {
 // The reference's differentiable power: (x + e)^p - e^p, kept because its offset is visible in
 // the pooled values of nearly identical images.
 constexpr float kPowEps = 1e-5f;
-inline float safe_pow(float x, float p, float eps_p) { return std::pow(x + kPowEps, p) - eps_p; }
+inline float safe_pow(float x, float p, float eps_p) { return detail::fast_pow(x + kPowEps, p) - eps_p; }
+// The same for the exponent 2 of the spatial pooling, exactly.
+inline float safe_square(float x) { return (x + kPowEps) * (x + kPowEps) - kPowEps * kPowEps; }
 inline double safe_pow_d(double x, double p) { return std::pow(x + 1e-5, p) - std::pow(1e-5, p); }
 
 // Linear sRGB (D65) -> CIE XYZ -> LMS (CIE 2006) -> DKL with a D65 white: the matrices of the
@@ -52,12 +56,23 @@ std::array<float, 9> rgb_to_dkl() {
   return out;
 }
 
+inline float srgb_to_linear(float v) {
+  return v > 0.04045f ? std::pow((v + 0.055f) / 1.055f, 2.4f) : v / 12.92f;
+}
+
 using Channels = std::array<Plane, 3>;  // achromatic, red-green, yellow-violet
 
 Channels to_dkl(const Image& img, const DisplayModel& display) {
   if (img.width <= 0 || img.height <= 0 || img.rgb.size() != std::size_t(img.width) * img.height * 3)
     throw std::invalid_argument("cvvdp: image buffer does not match its size");
   static const std::array<float, 9> m = rgb_to_dkl();
+  // Images decoded from 8-bit files hold multiples of 1/255: their linear values come from a table
+  // (the same float the formula gives), anything else from the formula.
+  static const std::array<float, 256> lut = [] {
+    std::array<float, 256> t;
+    for (int i = 0; i < 256; ++i) t[i] = srgb_to_linear(float(i) / 255.f);
+    return t;
+  }();
   const float black = float(display.black_level()), refl = float(display.reflected_light());
   const float gain = float(display.peak_luminance) - black, offset = black + refl;
   Channels out{Plane(img.width, img.height), Plane(img.width, img.height), Plane(img.width, img.height)};
@@ -70,7 +85,8 @@ Channels to_dkl(const Image& img, const DisplayModel& display) {
       float l[3];
       for (int c = 0; c < 3; ++c) {
         const float v = std::clamp(src[x * 3 + c], 0.f, 1.f);
-        const float lin = v > 0.04045f ? std::pow((v + 0.055f) / 1.055f, 2.4f) : v / 12.92f;
+        const int code = int(v * 255.f + 0.5f);
+        const float lin = float(code) / 255.f == v ? lut[code] : srgb_to_linear(v);
         l[c] = gain * lin + offset;
       }
       d0[x] = m[0] * l[0] + m[1] * l[1] + m[2] * l[2];
@@ -113,7 +129,8 @@ struct BandContrast {
   float base_log_background = 0;
 };
 
-BandContrast band_contrast(const std::vector<Channels>& gauss, int b) {
+// `want_log_background`: only the reference's background sets the sensitivities.
+BandContrast band_contrast(const std::vector<Channels>& gauss, int b, bool want_log_background) {
   const int last = int(gauss.size()) - 1;
   BandContrast out;
   const int w = gauss[b][0].width, h = gauss[b][0].height;
@@ -132,17 +149,19 @@ BandContrast band_contrast(const std::vector<Channels>& gauss, int b) {
   const float band_mul = b == 0 ? 1.f : 2.f;
   Channels expanded;
   for (int c = 0; c < 3; ++c) expanded[c] = detail::expand(gauss[b + 1][c], w, h);
-  out.log_background = Plane(w, h);
+  if (want_log_background) out.log_background = Plane(w, h);
   tbb::parallel_for(0, h, [&](int y) {
     const float* ea = expanded[0].row(y);
-    float* lb = out.log_background.row(y);
-    for (int x = 0; x < w; ++x) {
-      const float bkg = std::max(ea[x], 0.01f);
-      lb[x] = std::log10(bkg);
-      for (int c = 0; c < 3; ++c) {
-        const float layer = gauss[b][c].row(y)[x] - expanded[c].row(y)[x];
-        out.contrast[c].row(y)[x] = std::min(layer / bkg, 1000.f) * band_mul;
-      }
+    for (int c = 0; c < 3; ++c) {
+      const float* g = gauss[b][c].row(y);
+      const float* e = expanded[c].row(y);
+      float* dst = out.contrast[c].row(y);
+      for (int x = 0; x < w; ++x)
+        dst[x] = std::min((g[x] - e[x]) / std::max(ea[x], 0.01f), 1000.f) * band_mul;
+    }
+    if (want_log_background) {
+      float* lb = out.log_background.row(y);
+      for (int x = 0; x < w; ++x) lb[x] = detail::fast_log10(std::max(ea[x], 0.01f));
     }
   });
   return out;
@@ -195,7 +214,7 @@ Reference::Reference(const Image& reference, const DisplayModel& display) : impl
   m.band.resize(m.bands.count());
   for (int b = 0; b <= last; ++b) {
     const double rho = b == last ? 0.1 : m.bands.freqs[b];
-    BandContrast bc = band_contrast(gauss, b);
+    BandContrast bc = band_contrast(gauss, b, true);
     Impl::Band& out = m.band[b];
     std::array<std::vector<float>, 3> rows;
     for (int c = 0; c < 3; ++c) rows[c] = csf.at_frequency(rho, c);
@@ -237,8 +256,8 @@ Result Reference::compare(const Image& test) const {
   const detail::Parameters& p = m.params;
   const std::vector<Channels> gauss = gaussian_pyramid(to_dkl(test, m.display), m.bands.count());
   const int last = m.bands.count() - 1;
-  const float mask_p = float(p.mask_p), beta = float(p.beta);
-  const float eps_mask_p = std::pow(kPowEps, mask_p), eps_beta = std::pow(kPowEps, beta);
+  const float mask_p = float(p.mask_p);
+  const float eps_mask_p = std::pow(kPowEps, mask_p);
   std::array<float, 3> q, eps_q;
   for (int c = 0; c < 3; ++c) {
     q[c] = float(p.mask_q[c]);
@@ -252,7 +271,7 @@ Result Reference::compare(const Image& test) const {
   result.q_per_band.assign(3, std::vector<double>(m.bands.count(), 0));
   for (int b = 0; b <= last; ++b) {
     result.band_frequencies_cpd.push_back(b == last ? 0.1 : m.bands.freqs[b]);
-    const BandContrast bc = band_contrast(gauss, b);
+    const BandContrast bc = band_contrast(gauss, b, true);
     const Impl::Band& rb = m.band[b];
     const int w = bc.contrast[0].width, h = bc.contrast[0].height;
     // Per-row sums, added in row order afterwards, keep the result independent of the scheduling.
@@ -263,7 +282,7 @@ Result Reference::compare(const Image& test) const {
           const float* t = bc.contrast[c].row(y);
           const float* r = rb.ref_p[c].row(y);
           double s = 0;
-          for (int x = 0; x < w; ++x) s += safe_pow(std::fabs(t[x] - r[x]) * rb.base_sens[c], beta, eps_beta);
+          for (int x = 0; x < w; ++x) s += safe_square(std::fabs(t[x] - r[x]) * rb.base_sens[c]);
           row_sums[y][c] = s;
         }
       });
@@ -290,26 +309,34 @@ Result Reference::compare(const Image& test) const {
       const int pad = int(p.pu_dilate * 2);
       if (p.pu_dilate != 0 && h > pad && w > pad)
         for (int c = 0; c < 3; ++c) detail::gaussian_blur(mutual[c], p.pu_dilate);
-      tbb::parallel_for(0, h, [&](int y) {
-        std::array<const float*, 3> tp, rp, mm;
-        for (int c = 0; c < 3; ++c) {
-          tp[c] = test_p[c].row(y);
-          rp[c] = rb.ref_p[c].row(y);
-          mm[c] = mutual[c].row(y);
-        }
-        std::array<double, 3> s{0, 0, 0};
-        for (int x = 0; x < w; ++x) {
-          float masker[3];
-          for (int c = 0; c < 3; ++c) masker[c] = safe_pow(mm[c][x] * mask_gain, q[c], eps_q[c]);
+      // Channel-wise passes over a row with row buffers keep each inner loop simple enough to
+      // vectorize; the sums are taken afterwards, in order.
+      tbb::parallel_for(tbb::blocked_range<int>(0, h), [&](const tbb::blocked_range<int>& range) {
+        std::vector<float> buffer(std::size_t(w) * 4);
+        float* masker[3] = {buffer.data(), buffer.data() + w, buffer.data() + 2 * w};
+        float* d = buffer.data() + 3 * w;
+        for (int y = range.begin(); y != range.end(); ++y) {
           for (int c = 0; c < 3; ++c) {
-            const float mc =
-                xcm[0 * 3 + c] * masker[0] + xcm[1 * 3 + c] * masker[1] + xcm[2 * 3 + c] * masker[2];
-            const float du = safe_pow(std::fabs(tp[c][x] - rp[c][x]), mask_p, eps_mask_p) / (1 + mc);
-            const float d = d_max * du / (d_max + du);
-            s[c] += safe_pow(d, beta, eps_beta);
+            const float* mm = mutual[c].row(y);
+            float* out = masker[c];
+            const float qc = q[c], eps = eps_q[c];
+            for (int x = 0; x < w; ++x) out[x] = safe_pow(mm[x] * mask_gain, qc, eps);
+          }
+          for (int c = 0; c < 3; ++c) {
+            const float* tp = test_p[c].row(y);
+            const float* rp = rb.ref_p[c].row(y);
+            const float w0 = xcm[0 * 3 + c], w1 = xcm[1 * 3 + c], w2 = xcm[2 * 3 + c];
+            const float *m0 = masker[0], *m1 = masker[1], *m2 = masker[2];
+            for (int x = 0; x < w; ++x) {
+              const float mc = w0 * m0[x] + w1 * m1[x] + w2 * m2[x];
+              const float du = safe_pow(std::fabs(tp[x] - rp[x]), mask_p, eps_mask_p) / (1 + mc);
+              d[x] = safe_square(d_max * du / (d_max + du));
+            }
+            double s = 0;
+            for (int x = 0; x < w; ++x) s += d[x];
+            row_sums[y][c] = s;
           }
         }
-        row_sums[y] = s;
       });
     }
     for (int c = 0; c < 3; ++c) {

@@ -4,6 +4,7 @@
 #include <stdexcept>
 
 #include "metric/cvvdp/data_files.h"
+#include "metric/cvvdp/fast_math.h"
 
 namespace jt::metric::cvvdp::detail {
 
@@ -30,6 +31,8 @@ Parameters load_parameters() {
     r.mask_c = p.at("mask_c").get<double>();
     r.pu_dilate = p.at("pu_dilate").get<double>();
     r.beta = p.at("beta").get<double>();
+    // The pixel loops square exactly instead of calling pow.
+    if (r.beta != 2) throw std::runtime_error("cvvdp_parameters.json: beta must be 2 in this port");
     r.beta_tch = p.at("beta_tch").get<double>();
     r.beta_sch = p.at("beta_sch").get<double>();
     r.sensitivity_correction_db = p.at("sensitivity_correction").get<double>();
@@ -49,8 +52,6 @@ Parameters load_parameters() {
     throw std::runtime_error(std::string("cvvdp_parameters.json: ") + e.what());
   }
 }
-
-float Csf::exp10f(float x) { return std::exp(x * 2.302585093f); }
 
 Csf::Csf(const std::string& name) {
   const std::string file = "csf_lut_" + name + ".json";

@@ -6,6 +6,8 @@
 #include <string>
 #include <vector>
 
+#include "metric/cvvdp/fast_math.h"
+
 namespace jt::metric::cvvdp::detail {
 
 struct Parameters {
@@ -44,11 +46,10 @@ class Csf {
     const int i0 = int(ind);
     const int i1 = i0 + 1 > int(last_) ? int(last_) : i0 + 1;
     const float f = ind - float(i0);
-    return exp10f(row[i0] * (1 - f) + row[i1] * f);
+    return fast_exp10(row[i0] * (1 - f) + row[i1] * f);
   }
 
  private:
-  static float exp10f(float x);
   std::vector<float> log_rho_;
   std::array<std::vector<float>, 3> log_s_;  // [channel][luminance * rho count + rho]
   float log_l0_ = 0, index_scale_ = 0, last_ = 0;
