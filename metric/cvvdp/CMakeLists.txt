@@ -1,6 +1,8 @@
 # ColorVideoVDP on still images. The calibration (data/*.json, from the reference implementation)
 # is compiled into the library, so an installed program works anywhere.
-jodtune_module(cvvdp DEPS TBB::tbb nlohmann_json::nlohmann_json)
+find_package(PNG REQUIRED)
+find_package(JPEG REQUIRED)
+jodtune_module(cvvdp DEPS TBB::tbb nlohmann_json::nlohmann_json PNG::PNG JPEG::JPEG)
 
 set(cvvdp_data_dir ${CMAKE_CURRENT_SOURCE_DIR}/data)
 set(cvvdp_embedded ${CMAKE_CURRENT_BINARY_DIR}/cvvdp_embedded_data.cpp)
