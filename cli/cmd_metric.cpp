@@ -1,6 +1,7 @@
 // jodtune metric REF TEST [--metric NAME,...|all] [--direction ...] [--shading flat|phong]
 // [--samples N] [--map OUT.ply] [--json] [--list]: any metric of the catalog between two mesh files,
-// optionally writing the per-vertex distortion maps on TEST.
+// optionally writing the per-vertex distortion maps on TEST. Two image files (.png, .jpg) are
+// compared with ColorVideoVDP instead: `--metric cvvdp [--display NAME]`.
 #include <chrono>
 #include <iostream>
 #include <memory>
@@ -15,12 +16,16 @@
 #include "core/mesh_io.h"
 #include "core/mesh_writers.h"
 #include "metric/catalog.h"
+#include "metric/cvvdp/cvvdp.h"
+#include "metric/cvvdp/image_file.h"
 #include "metric/distortion_colormap.h"
 
 namespace {
 
 struct MetricOptions {
-  std::string reference, test, metrics = "msdm2", direction = "symmetric", map_path, shading = "phong";
+  // metrics: empty means msdm2 for meshes, cvvdp for images.
+  std::string reference, test, metrics, direction = "symmetric", map_path, shading = "phong";
+  std::string display = "standard_fhd";
   int lebedev_points = 50;
   std::size_t samples = 0;
   bool json = false, list = false;
@@ -68,13 +73,46 @@ void print_text(const Scored& s, const std::string& direction) {
   for (const auto& [name, value] : s.score.details) std::cout << "  " << name << ": " << value << "\n";
 }
 
+// Two images: ColorVideoVDP on the named display, the only image metric.
+int run_images(const MetricOptions& o) {
+  namespace cv = jt::metric::cvvdp;
+  if (!cv::is_image_file(o.reference) || !cv::is_image_file(o.test))
+    throw std::invalid_argument((cv::is_image_file(o.reference) ? o.test : o.reference) +
+                                ": an image can only be compared with another image (.png, .jpg)");
+  if (!o.metrics.empty() && o.metrics != "cvvdp")
+    throw std::invalid_argument("--metric " + o.metrics + ": images are compared with --metric cvvdp");
+  const auto start = std::chrono::steady_clock::now();
+  const cv::DisplayModel display = cv::display_model(o.display);
+  const cv::Image reference = cv::load_image(o.reference);
+  const cv::Image test = cv::load_image(o.test);
+  if (reference.width != test.width || reference.height != test.height)
+    throw std::invalid_argument(o.test + ": " + std::to_string(test.width) + "x" +
+                                std::to_string(test.height) + ", but " + o.reference + " is " +
+                                std::to_string(reference.width) + "x" + std::to_string(reference.height));
+  const cv::Result result = cv::cvvdp(reference, test, display);
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  if (o.json) {
+    const nlohmann::json j{{"reference", o.reference}, {"test", o.test},    {"metric", "cvvdp"},
+                           {"display", o.display},     {"jod", result.jod}, {"seconds", seconds}};
+    std::cout << j.dump() << "\n";
+    return 0;
+  }
+  std::cout << "cvvdp: " << result.jod << " JOD (display " << o.display << ", " << display.pixels_per_degree()
+            << " pixels per degree)\n";
+  std::cout << "seconds: " << seconds << "\n";
+  return 0;
+}
+
 int run(const MetricOptions& o) {
   if (o.list) {
     print_catalog();
     return 0;
   }
   if (o.reference.empty() || o.test.empty()) throw std::invalid_argument("metric: REF and TEST are required");
-  const std::vector<const MetricInfo*> chosen = jt::metric::parse_metric_list(o.metrics);
+  if (jt::metric::cvvdp::is_image_file(o.reference) || jt::metric::cvvdp::is_image_file(o.test))
+    return run_images(o);
+  const std::vector<const MetricInfo*> chosen =
+      jt::metric::parse_metric_list(o.metrics.empty() ? std::string("msdm2") : o.metrics);
   const auto start = std::chrono::steady_clock::now();
   auto [loaded_reference, loaded_test] = jt::load_mesh_pair(o.reference, o.test);
   const jt::Mesh reference = std::move(loaded_reference.mesh);
@@ -146,9 +184,13 @@ jt::cli::RegisterCommand reg{
     "metric", "Distance between a reference and a test mesh (any metric of `metric --list`)",
     [](CLI::App& app) {
       auto o = std::make_shared<MetricOptions>();
-      app.add_option("REF", o->reference, "Reference mesh file");
-      app.add_option("TEST", o->test, "Test (distorted) mesh file");
-      app.add_option("--metric", o->metrics, "Comma-separated metric names, or all (see --list)")
+      app.add_option("REF", o->reference, "Reference mesh file, or image (.png, .jpg)");
+      app.add_option("TEST", o->test, "Test (distorted) mesh file, or image");
+      app.add_option("--metric", o->metrics,
+                     "Comma-separated metric names, or all (see --list); default msdm2 for meshes, cvvdp for "
+                     "images");
+      app.add_option("--display", o->display,
+                     "Images: ColorVideoVDP display model (e.g. standard_fhd, standard_4k)")
           ->capture_default_str();
       app.add_flag("--list", o->list, "List the metrics, what each needs of a pair, and exit");
       app.add_option("--shading", o->shading, "Appearance metric: flat or phong shading")
