@@ -1,8 +1,6 @@
 # ColorVideoVDP on still images. The calibration (data/*.json, from the reference implementation)
 # is compiled into the library, so an installed program works anywhere.
-find_package(PNG REQUIRED)
-find_package(JPEG REQUIRED)
-jodtune_module(cvvdp DEPS TBB::tbb nlohmann_json::nlohmann_json PNG::PNG JPEG::JPEG)
+jodtune_module(cvvdp DEPS jodtune_core TBB::tbb nlohmann_json::nlohmann_json)
 
 set(cvvdp_data_dir ${CMAKE_CURRENT_SOURCE_DIR}/data)
 set(cvvdp_embedded ${CMAKE_CURRENT_BINARY_DIR}/cvvdp_embedded_data.cpp)
