@@ -8,6 +8,7 @@
 
 #include "cli/command_registry.h"
 #include "codecs/draco_codec.h"
+#include "core/file_bytes.h"
 #include "core/mesh_io.h"
 #include "tuner/asset_candidates.h"
 #include "tuner/asset_report.h"
@@ -78,6 +79,7 @@ int run_encode_asset(const EncodeArgs& a, const jt::tuner::TuneInput& input,
 
 int run_encode(EncodeArgs& a) {
   const auto start = std::chrono::steady_clock::now();
+  jt::check_output_path(a.out);
   const jt::tuner::AttributeRules rules = rules_of(a);
   const jt::tuner::TuneInput input = jt::tuner::load_tune_input(a.mesh);
   if (input.asset) return run_encode_asset(a, input, rules);

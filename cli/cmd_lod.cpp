@@ -21,13 +21,15 @@ struct LodArgs {
   std::string criterion = "cumulative";
   std::string metric = "both";
   double threshold = 0.7;
-  bool json = false;
+  bool json = false, quiet = false;
   jt::tuner::ViewingCli viewing;
   jt::tuner::AppearanceCli appearance;
 };
 
 int run_lod(const LodArgs& a) {
   using namespace jt::tuner;
+  if (!a.report.empty()) jt::check_output_path(a.report);
+  if (!a.out_dir.empty()) jt::check_output_dir(a.out_dir);
   const TuneInput input = load_tune_input(a.mesh);
   const jt::LoadedMesh& loaded = input.loaded;
   LodTableOptions o;
@@ -57,6 +59,7 @@ int run_lod(const LodArgs& a) {
     std::cout << j.dump() << "\n";
     return 0;
   }
+  if (a.quiet) return 0;
   std::printf("%s: %zu triangles, me = %.4g, camera fov %.1f deg; %s criterion, delta = %.2f JOD\n",
               a.mesh.c_str(), loaded.mesh.num_faces(), table.me, o.viewing.fov_deg,
               to_string(o.criterion).c_str(), o.threshold);
@@ -107,6 +110,7 @@ jt::cli::RegisterCommand reg{
       app.add_option("--out-dir", a->out_dir, "write level_<i>.glb files and lod.json here");
       app.add_option("--report", a->report, "write the table as JSON");
       app.add_flag("--json", a->json, "print the table as one JSON object on stdout");
+      app.add_flag("--quiet", a->quiet, "print nothing (errors still go to stderr)");
       return [a]() { return run_lod(*a); };
     }};
 

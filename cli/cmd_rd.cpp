@@ -23,6 +23,8 @@ struct RdArgs {
 
 int run_rd(const RdArgs& a) {
   using namespace jt::tuner;
+  for (const std::string* path : {&a.csv, &a.svg})
+    if (!path->empty()) jt::check_output_path(*path);
   const jt::LoadedMesh loaded = jt::load_mesh(a.mesh);
   RdOptions o;
   o.grid = a.grid.options(a.viewing.model());

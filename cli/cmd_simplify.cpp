@@ -9,6 +9,7 @@
 #include <stdexcept>
 
 #include "cli/command_registry.h"
+#include "core/file_bytes.h"
 #include "core/mesh_io.h"
 #include "lod/simplify.h"
 #include "tuner/asset_candidates.h"
@@ -182,6 +183,8 @@ jt::cli::RegisterCommand reg{
       app.add_flag("--unlock-seams", a->unlock_seams, "Let seam vertices slide along their seam");
       app.add_flag("--json", a->json, "Print one JSON object instead of text");
       return [a]() -> int {
+        if (!a->out.empty()) jt::check_output_path(a->out);
+        if (!a->out_dir.empty()) jt::check_output_dir(a->out_dir);
         const jt::tuner::TuneInput input = jt::tuner::load_tune_input(a->mesh);
         jt::lod::SimplifyOptions opt;
         opt.lock_boundary = !a->unlock_boundary;

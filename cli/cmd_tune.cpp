@@ -26,6 +26,9 @@ struct TuneArgs {
 
 int run_tune(const TuneArgs& a) {
   using namespace jt::tuner;
+  // Every output is checked before the search, which can take seconds to minutes.
+  for (const std::string* path : {&a.out, &a.report, &a.csv})
+    if (!path->empty()) jt::check_output_path(*path);
   const TuneInput input = load_tune_input(a.mesh);
   const jt::LoadedMesh& loaded = input.loaded;
   if (!a.out.empty()) check_output_kind(input, a.out);

@@ -4,6 +4,7 @@
 #include <memory>
 
 #include "cli/command_registry.h"
+#include "core/file_bytes.h"
 #include "tuner/batch.h"
 #include "tuner/tune_cli.h"
 
@@ -21,6 +22,7 @@ struct TuneAllArgs {
 
 int run_tune_all(const TuneAllArgs& a) {
   using namespace jt::tuner;
+  jt::check_output_dir(a.out_dir);
   BatchOptions o;
   o.tune.grid = a.grid.options(a.viewing.model());
   o.tune.grid.shading = a.appearance.shading_choice();

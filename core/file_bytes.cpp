@@ -30,6 +30,29 @@ std::string read_file_bytes(const std::string& path) {
   return bytes;
 }
 
+void check_output_path(const std::string& path) {
+  namespace fs = std::filesystem;
+  const fs::path target(path);
+  if (target.filename().empty()) throw MeshIoError(path + ": not a file name");
+  std::error_code ec;
+  if (fs::is_directory(target, ec)) throw MeshIoError(path + ": cannot write: it is a folder");
+  std::random_device rd;
+  const fs::path probe =
+      target.parent_path() / ("." + target.filename().string() + ".probe" + std::to_string(::getpid()) + "-" +
+                              std::to_string(rd() & 0xffffff));
+  std::FILE* f = std::fopen(probe.c_str(), "wb");
+  if (!f) throw MeshIoError(path + ": cannot write: " + std::strerror(errno));
+  std::fclose(f);
+  std::remove(probe.c_str());
+}
+
+void check_output_dir(const std::string& dir) {
+  std::error_code ec;
+  std::filesystem::create_directories(dir, ec);
+  if (ec) throw MeshIoError(dir + ": cannot create folder: " + ec.message());
+  check_output_path((std::filesystem::path(dir) / "probe").string());
+}
+
 void write_file_atomically(const std::string& path, const std::function<void(std::FILE*)>& fill) {
   namespace fs = std::filesystem;
   const fs::path target(path);

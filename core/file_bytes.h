@@ -18,6 +18,13 @@ void write_file_atomically(const std::string& path, const std::function<void(std
 // Convenience: the whole content at once.
 void write_file_atomically(const std::string& path, const std::string& bytes);
 
+// Fails now, with the message write_file_atomically() would give at the end ("<path>: cannot
+// write: <reason>"), when `path` could not be written: its folder is missing or not writable, or it
+// names a folder. Commands call it for every output before any long work. Leaves nothing behind.
+void check_output_path(const std::string& path);
+// The same for an output folder, which is created when missing.
+void check_output_dir(const std::string& dir);
+
 // Lower-case extension without the dot ("obj"); empty when there is none.
 std::string lower_extension(const std::string& path);
 

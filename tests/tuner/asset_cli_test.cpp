@@ -232,3 +232,32 @@ TEST(AssetCli, InfoDescribesTheScene) {
 }
 
 }  // namespace
+
+namespace {
+
+// Every output is checked before the work: a path that cannot be written fails at once with the
+// message the write would give at the end, and nothing is printed or written.
+TEST(AssetCli, OutputsThatCannotBeWrittenFailBeforeTheWork) {
+  jt::test::TempDir dir;
+  const std::string mesh = jt::test::textured_grid(dir.path(), 4).path.string();
+  const std::string bad = "/nonexistent-jodtune-folder/x";
+  const std::vector<std::vector<std::string>> runs = {
+      {"tune", mesh, "--out", bad + ".glb"},
+      {"tune", mesh, "--report", bad + ".json"},
+      {"tune", mesh, "--csv", bad + ".csv"},
+      {"encode", mesh, "--qp", "11", "--out", bad + ".glb"},
+      {"simplify", mesh, "--ratio", "0.5", "--out", bad + ".glb"},
+      {"lod", mesh, "--out-dir", "/proc/jodtune-cannot-create"},
+      {"rd", mesh, "--csv", bad + ".csv"},
+      {"rd", mesh, "--svg", bad + ".svg"}};
+  for (const auto& args : runs) {
+    const jt::test::CliResult r = jt::test::run_jodtune(args);
+    EXPECT_EQ(r.exit_code, 1) << args[0] << " " << args[2] << ": " << r.err;
+    EXPECT_TRUE(r.err.find("cannot write") != std::string::npos ||
+                r.err.find("cannot create") != std::string::npos)
+        << r.err;
+    EXPECT_TRUE(r.out.empty()) << r.out;
+  }
+}
+
+}  // namespace
