@@ -1,4 +1,5 @@
 // `jodtune tune-all DIR --out-dir OUT`: tune every mesh under DIR, resumably.
+#include <chrono>
 #include <cstdio>
 #include <iostream>
 #include <memory>
@@ -33,13 +34,20 @@ int run_tune_all(const TuneAllArgs& a) {
   o.jobs = a.jobs;
   o.write_files = !a.reports_only;
   o.best_effort = a.best_effort;
-  std::size_t failed = 0;
+  std::size_t failed = 0, done = 0;
+  const std::size_t total = find_meshes(a.dir, a.out_dir).size();
+  const auto start = std::chrono::steady_clock::now();
   const auto entries = tune_all(a.dir, o, [&](const BatchEntry& e) {
+    ++done;
     if (e.status == "failed") {
       ++failed;
       std::cerr << "jodtune tune-all: " << e.error << "\n";
     } else if (!a.quiet) {
-      std::printf("%-8s %s (%.1f s)\n", e.status.c_str(), e.mesh.c_str(), e.seconds);
+      // Time left: the pace so far (wall time per finished mesh, all jobs together) times what is left.
+      const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+      const double left = done ? elapsed / double(done) * double(total > done ? total - done : 0) : 0.0;
+      std::printf("%-8s %s (%.1f s)  [%zu/%zu, about %.0f s left]\n", e.status.c_str(), e.mesh.c_str(),
+                  e.seconds, done, total, left);
       std::fflush(stdout);
     }
   });
