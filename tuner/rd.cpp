@@ -1,5 +1,6 @@
 #include "tuner/rd.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -86,11 +87,18 @@ std::string rd_csv(const RdResult& rd) {
 
 std::string rd_svg(const RdResult& rd, const std::string& y) {
   std::vector<PlotSeries> series;
+  std::vector<std::size_t> series_level;
   for (const auto& r : rd.rows) {
-    if (series.empty() || series.back().name.rfind("level " + std::to_string(r.level) + " ", 0) != 0) {
+    if (series.empty() || series_level.back() != r.level) {
+      // The level's triangle count is its finest encoding's: coarse qps weld triangles away, so the
+      // first row (often the coarsest qp) would understate it (Duck's level 0: 3,688 of 4,212).
+      std::size_t faces = 0;
+      for (const auto& other : rd.rows)
+        if (other.level == r.level) faces = std::max(faces, other.faces);
       char name[96];
-      std::snprintf(name, sizeof name, "level %zu (%.4g, %zu tris)", r.level, r.ratio, r.faces);
+      std::snprintf(name, sizeof name, "level %zu (%.4g, %zu tris)", r.level, r.ratio, faces);
       series.push_back({name, {}});
+      series_level.push_back(r.level);
     }
     series.back().points.emplace_back(bits_per_vertex(r, rd.original_vertices), y_value(r, y));
   }

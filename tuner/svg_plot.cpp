@@ -89,7 +89,11 @@ std::string render_svg_plot(const std::vector<PlotSeries>& series, const PlotOpt
   x1 = xt.back();
   y0 = yt.front();
   y1 = yt.back();
-  const double left = 80, right = 180, top = 40, bottom = 60;
+  // The legend sits right of the plot: the margin grows with its longest name (at most 7 px per
+  // character of the 12 px sans-serif font) so no name runs off the edge.
+  std::size_t longest = 0;
+  for (const PlotSeries& s : series) longest = std::max(longest, s.name.size());
+  const double left = 80, right = 56 + 7.0 * double(longest), top = 40, bottom = 60;
   const double pw = o.width - left - right, ph = o.height - top - bottom;
   auto px = [&](double x) { return left + (x - x0) / (x1 - x0) * pw; };
   auto py = [&](double y) { return top + ph - (y - y0) / (y1 - y0) * ph; };
