@@ -36,6 +36,27 @@ jt::tuner::AttributeRules rules_of(EncodeArgs& a) {
   return rules;
 }
 
+// What both kinds of input report.
+nlohmann::json encode_facts(const EncodeArgs& a, const jt::codecs::Encoded& e, std::size_t bytes,
+                            std::size_t uncompressed, const jt::Mesh& input, double seconds) {
+  return {{"file", a.out},
+          {"bytes", bytes},
+          {"vertices", e.decoded.num_vertices()},
+          {"faces", e.decoded.num_faces()},
+          {"qp", a.options.qp},
+          {"qn", a.options.qn},
+          {"qt", a.options.qt},
+          {"qc", a.options.qc},
+          {"speed", a.options.speed},
+          {"drc_bytes", e.drc_bytes},
+          {"glb_bytes", e.glb_bytes},
+          {"uncompressed_glb_bytes", uncompressed},
+          {"input_vertices", input.num_vertices()},
+          {"input_faces", input.num_faces()},
+          {"collapsed_faces", e.collapsed_faces},
+          {"seconds", seconds}};
+}
+
 // A glTF input is encoded whole: every primitive that can be carried becomes a Draco stream with all
 // its attributes, and everything else is written back as it was.
 int run_encode_asset(const EncodeArgs& a, const jt::tuner::TuneInput& input,
@@ -50,23 +71,10 @@ int run_encode_asset(const EncodeArgs& a, const jt::tuner::TuneInput& input,
   outcome.other_bytes =
       outcome.output_bytes - std::min(outcome.output_bytes, outcome.image_bytes + outcome.geometry_bytes_out);
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  nlohmann::json j;
-  j["file"] = a.out;
-  j["bytes"] = outcome.output_bytes;
-  j["vertices"] = e.decoded.num_vertices();
-  j["faces"] = e.decoded.num_faces();
-  j["qp"] = a.options.qp;
-  j["qn"] = a.options.qn;
-  j["qt"] = a.options.qt;
-  j["qc"] = a.options.qc;
-  j["speed"] = a.options.speed;
-  j["drc_bytes"] = e.drc_bytes;
-  j["glb_bytes"] = e.glb_bytes;
-  j["uncompressed_glb_bytes"] = source.uncompressed_bytes();
-  j["input_vertices"] = input.loaded.mesh.num_vertices();
-  j["input_faces"] = input.loaded.mesh.num_faces();
-  j["collapsed_faces"] = e.collapsed_faces;
-  j["seconds"] = seconds;
+  nlohmann::json j =
+      encode_facts(a, e, outcome.output_bytes, source.uncompressed_bytes(), input.loaded.mesh, seconds);
+  if (a.qn == "auto") j["qn"] = "auto";
+  if (a.qt == "auto") j["qt"] = "auto";
   j["asset"] = jt::tuner::asset_json(outcome);
   if (a.json)
     std::cout << j.dump() << "\n";
@@ -90,22 +98,8 @@ int run_encode(EncodeArgs& a) {
   jt::codecs::write_encoded(mesh, a.options, a.out);
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 
-  nlohmann::json j;
-  j["file"] = a.out;
-  j["bytes"] = std::filesystem::file_size(a.out);
-  j["vertices"] = e.decoded.num_vertices();
-  j["faces"] = e.decoded.num_faces();
-  j["qp"] = a.options.qp;
-  j["qn"] = a.options.qn;
-  j["qt"] = a.options.qt;
-  j["qc"] = a.options.qc;
-  j["speed"] = a.options.speed;
-  j["drc_bytes"] = e.drc_bytes;
-  j["glb_bytes"] = e.glb_bytes;
-  j["uncompressed_glb_bytes"] = jt::codecs::uncompressed_glb_size(mesh);
-  j["input_vertices"] = mesh.num_vertices();
-  j["input_faces"] = mesh.num_faces();
-  j["collapsed_faces"] = e.collapsed_faces;
+  nlohmann::json j = encode_facts(a, e, std::filesystem::file_size(a.out),
+                                  jt::codecs::uncompressed_glb_size(mesh), mesh, seconds);
   j["encode_seconds"] = e.encode_seconds;
   j["decode_seconds"] = e.decode_seconds;
   j["seconds"] = seconds;

@@ -27,6 +27,19 @@ std::size_t plain_bytes(const PrimitiveGeometry& g) {
   return total;
 }
 
+// The writer's view of encoded primitives: a replacement for every tuned one (`storage` holds them).
+AssetReplacements draco_slots(const GltfAsset& asset, const std::vector<codecs::EncodedPrimitive>& prims,
+                              std::vector<DracoReplacement>& storage) {
+  storage.assign(prims.size(), {});
+  AssetReplacements slots(prims.size(), nullptr);
+  for (std::size_t i = 0; i < prims.size(); ++i) {
+    if (!asset.primitives[i].tuned) continue;
+    storage[i] = {prims[i].stream, prims[i].attribute_ids, &prims[i].decoded};
+    slots[i] = &storage[i];
+  }
+  return slots;
+}
+
 }  // namespace
 
 codecs::PrimitiveBits primitive_bits(const codecs::EncodeOptions& o) {
@@ -119,12 +132,10 @@ codecs::Encoded AssetSource::encode_at(std::size_t level, const codecs::EncodeOp
   const std::vector<codecs::EncodedPrimitive> prims = encode_all(level, options);
   codecs::Encoded out;
   out.qp = options.qp;
-  std::vector<DracoReplacement> replacements(prims.size());
-  AssetReplacements slots(prims.size(), nullptr);
+  std::vector<DracoReplacement> replacements;
+  const AssetReplacements slots = draco_slots(*asset_, prims, replacements);
   for (std::size_t i = 0; i < prims.size(); ++i) {
     if (!asset_->primitives[i].tuned) continue;
-    replacements[i] = {prims[i].stream, prims[i].attribute_ids, &prims[i].decoded};
-    slots[i] = &replacements[i];
     out.drc_bytes += prims[i].stream.size();
     out.encode_seconds += prims[i].encode_seconds;
     out.decode_seconds += prims[i].decode_seconds;
@@ -150,14 +161,8 @@ codecs::Encoded AssetSource::encode_input(const codecs::EncodeOptions& options) 
 std::size_t AssetSource::write(std::size_t level, const codecs::EncodeOptions& options,
                                const std::string& path) const {
   const std::vector<codecs::EncodedPrimitive> prims = encode_all(level, options);
-  std::vector<DracoReplacement> replacements(prims.size());
-  AssetReplacements slots(prims.size(), nullptr);
-  for (std::size_t i = 0; i < prims.size(); ++i) {
-    if (!asset_->primitives[i].tuned) continue;
-    replacements[i] = {prims[i].stream, prims[i].attribute_ids, &prims[i].decoded};
-    slots[i] = &replacements[i];
-  }
-  return write_asset(*asset_, slots, path);
+  std::vector<DracoReplacement> replacements;
+  return write_asset(*asset_, draco_slots(*asset_, prims, replacements), path);
 }
 
 std::size_t AssetSource::write_uncompressed(std::size_t level, const std::string& path) const {
@@ -203,8 +208,8 @@ AssetOutcome AssetSource::describe(std::size_t level, const codecs::EncodeOption
   out.input_bytes = asset_->input_bytes;
   out.image_bytes = asset_->image_bytes();
   out.position_step = grid_.world_side / (std::ldexp(1.0, options.qp) - 1.0);
-  std::vector<DracoReplacement> replacements(prims.size());
-  AssetReplacements slots(prims.size(), nullptr);
+  std::vector<DracoReplacement> replacements;
+  const AssetReplacements slots = draco_slots(*asset_, prims, replacements);
   const nlohmann::json& meshes = asset_->doc["meshes"];
   for (std::size_t i = 0; i < prims.size(); ++i) {
     const AssetPrimitive& p = asset_->primitives[i];
@@ -218,8 +223,6 @@ AssetOutcome AssetSource::describe(std::size_t level, const codecs::EncodeOption
     o.draco_input = p.draco;
     o.bytes_in = p.geometry_bytes;
     if (p.tuned) {
-      replacements[i] = {prims[i].stream, prims[i].attribute_ids, &prims[i].decoded};
-      slots[i] = &replacements[i];
       o.faces_in = p.geometry.num_triangles();
       o.vertices_in = p.geometry.num_vertices();
       o.faces_out = prims[i].decoded.num_triangles();

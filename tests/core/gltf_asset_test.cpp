@@ -14,6 +14,7 @@
 #include "core/gltf_writer.h"
 #include "core/mesh_io.h"
 #include "support/gltf_test_assets.h"
+#include "support/primitive_glb.h"
 #include "support/test_support.h"
 
 namespace {
@@ -21,23 +22,7 @@ namespace {
 namespace fs = std::filesystem;
 using nlohmann::json;
 
-std::string glb_bytes(const json& doc, const std::string& bin) {
-  std::string j = doc.dump();
-  while (j.size() % 4) j += ' ';
-  std::string b = bin;
-  while (b.size() % 4) b += '\0';
-  std::string out = "glTF";
-  auto u32 = [&](std::uint32_t v) { out.append(reinterpret_cast<const char*>(&v), 4); };
-  u32(2);
-  u32(static_cast<std::uint32_t>(12 + 8 + j.size() + (b.empty() ? 0 : 8 + b.size())));
-  u32(static_cast<std::uint32_t>(j.size()));
-  out += "JSON" + j;
-  if (!b.empty()) {
-    u32(static_cast<std::uint32_t>(b.size()));
-    out += std::string("BIN\0", 4) + b;
-  }
-  return out;
-}
+std::string glb_bytes(const json& doc, const std::string& bin) { return jt::test::glb_container(doc, bin); }
 
 // A copy of a GLB with its JSON changed by `mutate` (and its BIN chunk by `mutate_bin`).
 fs::path mutated(const fs::path& glb, const fs::path& out, const std::function<void(json&)>& mutate,

@@ -6,6 +6,7 @@
 #include "core/mesh_io.h"
 #include "core/mesh_writers.h"
 #include "core/primitives.h"
+#include "support/primitive_glb.h"
 #include "support/test_support.h"
 
 namespace {
@@ -37,21 +38,7 @@ json triangle_doc(const std::string& uri, int mode = 4) {
       {"buffers", {{{"uri", uri}, {"byteLength", 44}}}}};
 }
 
-std::string glb(const json& doc, const std::string& bin) {
-  std::string j = doc.dump();
-  while (j.size() % 4) j += ' ';
-  std::string b = bin;
-  while (b.size() % 4) b += '\0';
-  std::string out = "glTF";
-  auto u32 = [&](std::uint32_t v) { out.append(reinterpret_cast<const char*>(&v), 4); };
-  u32(2);
-  u32(static_cast<std::uint32_t>(12 + 8 + j.size() + 8 + b.size()));
-  u32(static_cast<std::uint32_t>(j.size()));
-  out += "JSON" + j;
-  u32(static_cast<std::uint32_t>(b.size()));
-  out += std::string("BIN\0", 4) + b;
-  return out;
-}
+std::string glb(const json& doc, const std::string& bin) { return jt::test::glb_container(doc, bin); }
 
 TEST(GltfReader, ExternalBufferAndNodeTransforms) {
   jt::test::TempDir dir;

@@ -23,6 +23,24 @@ PrimitiveGeometry primitive_of(const jt::Mesh& mesh) {
   return g;
 }
 
+std::string glb_container(const json& doc, const std::string& bin) {
+  std::string text = doc.dump();
+  while (text.size() % 4) text.push_back(' ');
+  std::string b = bin;
+  while (b.size() % 4) b.push_back('\0');
+  std::string out = "glTF";
+  auto u32 = [&](std::uint32_t v) { out.append(reinterpret_cast<const char*>(&v), 4); };
+  u32(2);
+  u32(static_cast<std::uint32_t>(12 + 8 + text.size() + (b.empty() ? 0 : 8 + b.size())));
+  u32(static_cast<std::uint32_t>(text.size()));
+  out += "JSON" + text;
+  if (!b.empty()) {
+    u32(static_cast<std::uint32_t>(b.size()));
+    out += std::string("BIN\0", 4) + b;
+  }
+  return out;
+}
+
 void write_pieces_glb(const std::filesystem::path& path, const std::vector<GlbPiece>& pieces) {
   std::string bin;
   json accessors = json::array(), views = json::array(), meshes = json::array(), nodes = json::array();
@@ -73,16 +91,7 @@ void write_pieces_glb(const std::filesystem::path& path, const std::vector<GlbPi
                     {"accessors", accessors},
                     {"bufferViews", views},
                     {"buffers", {{{"byteLength", bin.size()}}}}};
-  std::string text = doc.dump();
-  while (text.size() % 4) text.push_back(' ');
-  std::string out = "glTF";
-  auto u32 = [&](std::uint32_t v) { out.append(reinterpret_cast<const char*>(&v), 4); };
-  u32(2);
-  u32(static_cast<std::uint32_t>(12 + 8 + text.size() + 8 + bin.size()));
-  u32(static_cast<std::uint32_t>(text.size()));
-  out += "JSON" + text;
-  u32(static_cast<std::uint32_t>(bin.size()));
-  out += std::string("BIN\0", 4) + bin;
+  const std::string out = glb_container(doc, bin);
   std::filesystem::create_directories(path.parent_path());
   jt::write_file_atomically(path.string(), out);
 }

@@ -5,6 +5,8 @@
 
 #include <array>
 #include <filesystem>
+#include <nlohmann/json.hpp>
+#include <string>
 #include <vector>
 
 #include "core/mesh.h"
@@ -16,6 +18,9 @@ struct GlbPiece {
   PrimitiveGeometry geometry;  // float attributes only
   std::array<double, 3> translation{0, 0, 0};
 };
+
+// A GLB container around a document and its BIN chunk (padded as the specification asks).
+std::string glb_container(const nlohmann::json& doc, const std::string& bin);
 
 void write_pieces_glb(const std::filesystem::path& path, const std::vector<GlbPiece>& pieces);
 

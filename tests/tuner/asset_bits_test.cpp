@@ -13,6 +13,7 @@
 #include "codecs/draco_primitive_codec.h"
 #include "core/gltf_asset.h"
 #include "core/primitives.h"
+#include "support/cli_json.h"
 #include "support/gltf_test_assets.h"
 #include "support/primitive_glb.h"
 #include "support/test_primitives.h"
@@ -23,11 +24,7 @@ namespace {
 namespace fs = std::filesystem;
 using nlohmann::json;
 
-json run_json(const std::vector<std::string>& args) {
-  const jt::test::CliResult r = jt::test::run_jodtune(args);
-  EXPECT_EQ(r.exit_code, 0) << r.err;
-  return r.exit_code == 0 ? json::parse(r.out) : json();
-}
+json run_json(const std::vector<std::string>& args) { return jt::test::run_jodtune_json(args); }
 
 // A height field with irregular columns (so quantization moves them) cut at x = 0.5 into two meshes.
 std::vector<jt::test::GlbPiece> split_field() {

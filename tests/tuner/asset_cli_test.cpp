@@ -9,6 +9,7 @@
 
 #include "core/file_bytes.h"
 #include "core/gltf_asset.h"
+#include "support/cli_json.h"
 #include "support/gltf_test_assets.h"
 #include "support/test_support.h"
 
@@ -17,11 +18,7 @@ namespace {
 namespace fs = std::filesystem;
 using nlohmann::json;
 
-json run_json(const std::vector<std::string>& args) {
-  const jt::test::CliResult r = jt::test::run_jodtune(args);
-  EXPECT_EQ(r.exit_code, 0) << r.err;
-  return r.exit_code == 0 ? json::parse(r.out) : json();
-}
+json run_json(const std::vector<std::string>& args) { return jt::test::run_jodtune_json(args); }
 
 std::size_t files_bytes(const fs::path& dir) {
   std::size_t total = 0;
