@@ -42,6 +42,8 @@ int run_lod(const LodArgs& a) {
   }
   o.criterion = parse_swap_criterion(a.criterion);
   o.metric = parse_metric_choice(a.metric);
+  if (o.metric == MetricChoice::Cvvdp)
+    throw std::runtime_error("--metric cvvdp: lod has no rendered JOD (use msdm2, fmpd or both)");
   o.shading = a.appearance.shading_choice();
   o.appearance_threshold = a.appearance.threshold;
   o.threshold = a.threshold;

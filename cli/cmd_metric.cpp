@@ -1,7 +1,9 @@
 // jodtune metric REF TEST [--metric NAME,...|all] [--direction ...] [--shading flat|phong]
 // [--samples N] [--map OUT.ply] [--json] [--list]: any metric of the catalog between two mesh files,
 // optionally writing the per-vertex distortion maps on TEST. Two image files (.png, .jpg) are
-// compared with ColorVideoVDP instead: `--metric cvvdp [--display NAME]`.
+// compared with ColorVideoVDP instead: `--metric cvvdp [--display NAME]`. Two meshes or glTF assets
+// with `--metric cvvdp [--views N] [--visual-angle A]` are rendered (assets with their materials,
+// meshes in grey; both from cameras framed on REF) and compared view by view.
 #include <chrono>
 #include <iostream>
 #include <memory>
@@ -13,12 +15,16 @@
 #include <vector>
 
 #include "cli/command_registry.h"
+#include "core/file_bytes.h"
+#include "core/gltf_asset.h"
 #include "core/mesh_io.h"
 #include "core/mesh_writers.h"
 #include "metric/catalog.h"
 #include "metric/cvvdp/cvvdp.h"
 #include "metric/cvvdp/image_file.h"
 #include "metric/distortion_colormap.h"
+#include "render/scene.h"
+#include "tuner/rendered_scorer.h"
 
 namespace {
 
@@ -26,6 +32,8 @@ struct MetricOptions {
   // metrics: empty means msdm2 for meshes, cvvdp for images.
   std::string reference, test, metrics, direction = "symmetric", map_path, shading = "phong";
   std::string display = "standard_fhd";
+  int views = jt::render::kDefaultViews;
+  double visual_angle = jt::render::ViewingCondition{}.visual_angle_deg;
   int lebedev_points = 50;
   std::size_t samples = 0;
   bool json = false, list = false;
@@ -103,6 +111,64 @@ int run_images(const MetricOptions& o) {
   return 0;
 }
 
+bool is_asset_file(const std::string& path) {
+  const std::string ext = jt::lower_extension(path);
+  return ext == "glb" || ext == "gltf";
+}
+
+// Two meshes or assets, rendered: the views of REF once, TEST from REF's cameras.
+int run_rendered(const MetricOptions& o) {
+  const auto start = std::chrono::steady_clock::now();
+  jt::tuner::RenderedOptions ro;
+  ro.viewing.display = jt::render::display_by_name(o.display);
+  ro.viewing.visual_angle_deg = o.visual_angle;
+  ro.views = o.views;
+  std::unique_ptr<jt::tuner::RenderedScorer> scorer;
+  if (is_asset_file(o.reference))
+    scorer = std::make_unique<jt::tuner::RenderedScorer>(
+        std::make_shared<const jt::GltfAsset>(jt::read_gltf_asset(o.reference)), ro);
+  else
+    scorer = std::make_unique<jt::tuner::RenderedScorer>(jt::load_mesh(o.reference).mesh, ro);
+  const jt::render::Scene test = is_asset_file(o.test)
+                                     ? jt::render::build_scene(jt::read_gltf_asset(o.test))
+                                     : jt::render::build_scene(jt::load_mesh(o.test).mesh, o.test);
+  const jt::tuner::RenderedScore score = scorer->score_scene(test);
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  const auto& cams = scorer->cameras();
+  if (o.json) {
+    nlohmann::json views = nlohmann::json::array();
+    for (std::size_t k = 0; k < cams.size(); ++k)
+      views.push_back({{"azimuth", cams[k].azimuth_deg},
+                       {"elevation", cams[k].elevation_deg},
+                       {"cvvdp_jod", score.view_cvvdp[k]}});
+    const nlohmann::json j{{"reference", o.reference},
+                           {"test", o.test},
+                           {"metric", "cvvdp"},
+                           {"display", o.display},
+                           {"visual_angle_deg", o.visual_angle},
+                           {"image_side", ro.viewing.image_side()},
+                           {"views", views},
+                           {"aggregate", "worst view"},
+                           {"cvvdp_jod", score.cvvdp_jod},
+                           {"worst_view", score.worst_view},
+                           {"rendered_jod", score.jod},
+                           {"warnings", test.warnings},
+                           {"seconds", seconds}};
+    std::cout << j.dump() << "\n";
+    return 0;
+  }
+  for (const std::string& w : test.warnings) std::cerr << "warning: " << w << "\n";
+  std::cout << "cvvdp on " << cams.size() << " rendered views (display " << o.display << ", visual angle "
+            << o.visual_angle << " deg, " << ro.viewing.image_side() << " px):\n";
+  for (std::size_t k = 0; k < cams.size(); ++k)
+    std::cout << "  view " << k << " (azimuth " << cams[k].azimuth_deg << ", elevation "
+              << cams[k].elevation_deg << "): " << score.view_cvvdp[k] << " JOD\n";
+  std::cout << "cvvdp (worst view " << score.worst_view << "): " << score.cvvdp_jod << " JOD\n";
+  std::cout << "rendered_jod: " << score.jod << "\n";
+  std::cout << "seconds: " << seconds << "\n";
+  return 0;
+}
+
 int run(const MetricOptions& o) {
   if (o.list) {
     print_catalog();
@@ -111,6 +177,7 @@ int run(const MetricOptions& o) {
   if (o.reference.empty() || o.test.empty()) throw std::invalid_argument("metric: REF and TEST are required");
   if (jt::metric::cvvdp::is_image_file(o.reference) || jt::metric::cvvdp::is_image_file(o.test))
     return run_images(o);
+  if (o.metrics == "cvvdp") return run_rendered(o);
   const std::vector<const MetricInfo*> chosen =
       jt::metric::parse_metric_list(o.metrics.empty() ? std::string("msdm2") : o.metrics);
   const auto start = std::chrono::steady_clock::now();
@@ -191,6 +258,12 @@ jt::cli::RegisterCommand reg{
                      "images");
       app.add_option("--display", o->display,
                      "Images: ColorVideoVDP display model (e.g. standard_fhd, standard_4k)")
+          ->capture_default_str();
+      app.add_option("--views", o->views,
+                     "Meshes/assets with --metric cvvdp: how many of the documented views (1-14)")
+          ->capture_default_str();
+      app.add_option("--visual-angle", o->visual_angle,
+                     "Meshes/assets with --metric cvvdp: degrees of visual angle the reference spans")
           ->capture_default_str();
       app.add_flag("--list", o->list, "List the metrics, what each needs of a pair, and exit");
       app.add_option("--shading", o->shading, "Appearance metric: flat or phong shading")

@@ -22,6 +22,7 @@ struct TuneArgs {
   jt::tuner::ViewingCli viewing;
   jt::tuner::GridCli grid;
   jt::tuner::AppearanceCli appearance;
+  jt::tuner::RenderedCli rendered;
 };
 
 int run_tune(const TuneArgs& a) {
@@ -30,7 +31,10 @@ int run_tune(const TuneArgs& a) {
   const jt::LoadedMesh& loaded = input.loaded;
   if (!a.out.empty()) check_output_kind(input, a.out);
   TuneOptions options;
-  options.grid = a.grid.options(a.viewing.model());
+  options.grid = a.grid.options(a.viewing.model(), true);
+  options.grid.params = a.rendered.params_file();
+  options.rendered = a.rendered.options();
+  options.check_rendered = a.rendered.check_rendered();
   options.grid.shading = a.appearance.shading_choice();
   options.viewing = a.viewing.spec();
   options.search = a.search.options();
@@ -76,6 +80,7 @@ jt::cli::RegisterCommand reg{
       a->grid.add(app);
       a->viewing.add(app);
       a->appearance.add(app, "accept only appearance error <= X as well as the JOD budget");
+      a->rendered.add(app);
       app.add_flag("--best-effort", a->best_effort,
                    "when nothing is within budget, take the best JOD and exit 0");
       app.add_option("--out", a->out,

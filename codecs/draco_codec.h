@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "core/mesh.h"
+#include "core/primitive_geometry.h"
 
 namespace jt::codecs {
 
@@ -29,6 +30,10 @@ struct Encoded {
   // The .drc decoded back, positions welded (core's from_draco_mesh) and cleaned as load_mesh cleans
   // a file: what the metrics compare, and what reading the written file gives.
   jt::Mesh decoded;
+  // glTF asset candidates only (tuner/asset_candidates.h): each primitive's decoded geometry, in the
+  // asset's primitive order (empty for untuned ones), so the candidate can be rendered with its
+  // materials and textures. Empty for a bare mesh, whose `decoded` is all there is to draw.
+  std::vector<jt::PrimitiveGeometry> primitives;
   // Faces whose corners quantization welded together (degenerate, dropped from `decoded`), and
   // vertices left unused by that.
   std::size_t collapsed_faces = 0;

@@ -25,10 +25,15 @@ void check_metric_value(const ModelParams& p, double x) {
 }  // namespace
 
 const ModelParams& params(const std::string& metric, const std::string& type) {
-  for (const auto& p : fitted_params())
+  return params(fitted_params(), metric, type);
+}
+
+const ModelParams& params(const std::vector<ModelParams>& table, const std::string& metric,
+                          const std::string& type) {
+  for (const auto& p : table)
     if (p.metric == metric && p.type == type) return p;
   std::string known;
-  for (const auto& p : fitted_params()) known += (known.empty() ? "" : " ") + p.metric + "/" + p.type;
+  for (const auto& p : table) known += (known.empty() ? "" : " ") + p.metric + "/" + p.type;
   throw std::out_of_range("no retargeting parameters for metric '" + metric + "' and distortion type '" +
                           type + "' (known: " + known + ")");
 }
@@ -83,12 +88,20 @@ std::string type_for(CandidateKind kind, const TypeTable& table) {
 
 CandidateJod predict_candidate(const std::string& metric, CandidateKind kind, double x,
                                const Viewing& viewing, DistanceModel model, const TypeTable& table) {
+  return predict_candidate(fitted_params(), metric, kind, x, viewing, model, table);
+}
+
+CandidateJod predict_candidate(const std::vector<ModelParams>& params_table, const std::string& metric,
+                               CandidateKind kind, double x, const Viewing& viewing, DistanceModel model,
+                               const TypeTable& table) {
   CandidateJod out;
   out.kind = kind;
+  if (kind == CandidateKind::Both && table.simplification_includes_quantization)
+    kind = CandidateKind::Simplification;
   if (kind != CandidateKind::Simplification)
-    out.quantization = predict_jod(metric, table.quantization, x, viewing, model);
+    out.quantization = predict_jod(params(params_table, metric, table.quantization), x, viewing, model);
   if (kind != CandidateKind::Quantization)
-    out.simplification = predict_jod(metric, table.simplification, x, viewing, model);
+    out.simplification = predict_jod(params(params_table, metric, table.simplification), x, viewing, model);
   switch (kind) {
     case CandidateKind::Quantization:
       out.decided = out.quantization;

@@ -64,6 +64,10 @@ enum class CandidateKind { Quantization, Simplification, Both };
 struct TypeTable {
   std::string quantization = "Noise_f2.00";
   std::string simplification = "Simp";
+  // Set when the simplification type was fitted on candidates that were simplified AND quantized
+  // (a calibration on rendered views, `jodtune calibrate`): it alone then stands for Both, since
+  // taking the larger of it and the quantization type would count the quantization twice.
+  bool simplification_includes_quantization = false;
 };
 // For Both this names the quantization type; Both is decided by predicting with the two types.
 std::string type_for(CandidateKind kind, const TypeTable& table = TypeTable{});
@@ -76,6 +80,14 @@ struct CandidateJod {
 CandidateJod predict_candidate(const std::string& metric, CandidateKind kind, double metric_value,
                                const Viewing& viewing, DistanceModel model = DistanceModel::Fitted,
                                const TypeTable& table = TypeTable{});
+// The same with the parameters looked up in `params_table` instead of the shipped table (a
+// calibrated parameter file); std::out_of_range naming the pair when it is missing.
+CandidateJod predict_candidate(const std::vector<ModelParams>& params_table, const std::string& metric,
+                               CandidateKind kind, double metric_value, const Viewing& viewing,
+                               DistanceModel model = DistanceModel::Fitted,
+                               const TypeTable& table = TypeTable{});
+const ModelParams& params(const std::vector<ModelParams>& params_table, const std::string& metric,
+                          const std::string& type);
 
 // The smallest camera distance from which the prediction for `metric_value` stays within
 // `jod_budget` (> 0, e.g. 1 for the 1 JOD threshold) at every larger distance, in the units of

@@ -116,7 +116,7 @@ std::vector<codecs::EncodedPrimitive> AssetSource::encode_all(std::size_t level,
 }
 
 codecs::Encoded AssetSource::encode_at(std::size_t level, const codecs::EncodeOptions& options) const {
-  const std::vector<codecs::EncodedPrimitive> prims = encode_all(level, options);
+  std::vector<codecs::EncodedPrimitive> prims = encode_all(level, options);
   codecs::Encoded out;
   out.qp = options.qp;
   std::vector<DracoReplacement> replacements(prims.size());
@@ -136,6 +136,8 @@ codecs::Encoded AssetSource::encode_at(std::size_t level, const codecs::EncodeOp
   clean_mesh(out.decoded, asset_->name + " (candidate)", report);
   out.collapsed_faces = report.dropped_degenerate_faces;
   out.collapsed_vertices = report.dropped_unreferenced_vertices;
+  out.primitives.resize(prims.size());
+  for (std::size_t i = 0; i < prims.size(); ++i) out.primitives[i] = std::move(prims[i].decoded);
   return out;
 }
 

@@ -72,6 +72,7 @@ class AssetSource : public CandidateSource {
   // What the candidate does to each primitive and to the file's bytes. `level` SIZE_MAX is the input.
   AssetOutcome describe(std::size_t level, const codecs::EncodeOptions& options) const;
   const GltfAsset& asset() const { return *asset_; }
+  std::shared_ptr<const GltfAsset> gltf_asset() const override { return asset_; }
 
  private:
   // The geometry of primitive i at `level` (SIZE_MAX: the input).

@@ -122,6 +122,14 @@ CandidateGrid::CandidateGrid(std::unique_ptr<CandidateSource> source, const Mesh
 
   start = std::chrono::steady_clock::now();
   scorer_ = std::make_unique<ReferenceScorer>(original, options_.metric, options_.shading);
+  if (options_.metric == MetricChoice::Cvvdp && !options_.rendered)
+    throw std::logic_error("--metric cvvdp needs the rendered scorer's options");
+  if (options_.rendered) {
+    // Assets are drawn with their materials from the primitives as read; bare meshes in grey.
+    const std::shared_ptr<const GltfAsset> asset = source_->gltf_asset();
+    rendered_ = asset ? std::make_unique<RenderedScorer>(asset, *options_.rendered)
+                      : std::make_unique<RenderedScorer>(original_, *options_.rendered);
+  }
   reference_seconds = seconds_since(start);
 
   records_.resize(n);
@@ -150,7 +158,17 @@ CandidateRecord CandidateGrid::score(const codecs::Encoded& encoded, retarget::C
   r.drc_bytes = encoded.drc_bytes;
   r.bytes = options_.container == Container::Glb ? r.glb_bytes : r.drc_bytes;
   r.metrics = scorer_->measure(encoded.decoded);
-  r.judgement = judge(r.metrics, kind, viewing_, options_.distance_model);
+  if (rendered_ && (options_.metric == MetricChoice::Cvvdp || options_.render_every))
+    r.rendered = rendered_->score(encoded);
+  if (options_.metric == MetricChoice::Cvvdp) {
+    r.judgement.jod = r.rendered->jod;
+    r.judgement.decided_metric = "cvvdp";
+    r.judgement.decided_type = "rendered";
+  } else {
+    r.judgement = judge(r.metrics, kind, viewing_, options_.distance_model,
+                        options_.params ? options_.params->types : retarget::TypeTable{},
+                        options_.params ? &options_.params->table : nullptr);
+  }
   r.within_budget =
       r.judgement.jod >= -threshold_ && appearance_within(r.metrics.appearance, appearance_threshold_);
   r.seconds = seconds_since(start);
@@ -174,12 +192,13 @@ std::vector<double> CandidateGrid::evaluate(const std::vector<GridIndex>& batch)
   return jods;
 }
 
-CandidateRecord CandidateGrid::score_full_resolution(int qp) {
+CandidateRecord CandidateGrid::score_full_resolution(int qp, bool rendered) {
   if (kind_of(0) == retarget::CandidateKind::Quantization) {
     const auto it = std::find(options_.qps.begin(), options_.qps.end(), qp);
     if (it != options_.qps.end()) {
       const GridIndex c{0, std::size_t(it - options_.qps.begin())};
       if (!evaluated(c)) evaluate({c});
+      if (rendered) render_candidate(c);
       return record(c);
     }
   }
@@ -189,11 +208,27 @@ CandidateRecord CandidateGrid::score_full_resolution(int qp) {
   const auto start = std::chrono::steady_clock::now();
   const codecs::Encoded encoded = source_->encode_input(e);
   CandidateRecord r = score(encoded, retarget::CandidateKind::Quantization);
+  if (rendered && !r.rendered) {
+    if (!rendered_) throw std::logic_error("rendered JOD asked for without GridOptions::rendered");
+    r.rendered = rendered_->score(encoded);
+  }
   r.level = 0;
   r.ratio = 1.0;
   r.qp = qp;
   scoring_seconds += seconds_since(start);
   return r;
+}
+
+const RenderedScore& CandidateGrid::render_candidate(const GridIndex& c) {
+  if (!rendered_) throw std::logic_error("rendered JOD asked for without GridOptions::rendered");
+  if (!evaluated(c)) throw std::logic_error("render_candidate: the candidate was not evaluated");
+  CandidateRecord& r = records_[at(c)];
+  if (!r.rendered) {
+    const auto start = std::chrono::steady_clock::now();
+    r.rendered = rendered_->score(encoded_[at(c)]);
+    scoring_seconds += seconds_since(start);
+  }
+  return *r.rendered;
 }
 
 std::size_t CandidateGrid::write(const GridIndex& c, const std::string& path) const {

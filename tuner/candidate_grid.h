@@ -12,6 +12,8 @@
 #include "retarget/model.h"
 #include "tuner/attribute_plan.h"
 #include "tuner/candidate_source.h"
+#include "tuner/params_file.h"
+#include "tuner/rendered_scorer.h"
 #include "tuner/scorer.h"
 #include "tuner/search.h"
 
@@ -31,6 +33,13 @@ struct GridOptions {
   codecs::EncodeOptions encode;  // everything but qp (normals, texcoords, speed)
   AttributeRules attributes;     // glTF assets: --qt auto, --qn auto (tuner/attribute_plan.h)
   lod::SimplifyOptions simplify;
+  // Set: the reference's views are rendered once and the rendered JOD is available: it decides
+  // when metric is Cvvdp, is computed for every candidate alongside the geometric metrics when
+  // render_every is set (calibration), and otherwise only on request (tune --check cvvdp).
+  std::optional<RenderedOptions> rendered;
+  bool render_every = false;
+  // Calibrated retargeting parameters (tune --params) instead of the shipped table.
+  std::shared_ptr<const CalibratedParams> params;
 };
 
 // Parses "6:16", "6:16:2" or "8,11,14" into ascending, distinct qps in 1..30.
@@ -47,8 +56,9 @@ struct CandidateRecord {
   std::size_t glb_bytes = 0, drc_bytes = 0;
   MetricValues metrics;
   Judgement judgement;
-  bool within_budget = false;  // the JOD budget and, when there is one, the appearance threshold
-  double seconds = 0.0;        // decoding is done up front; this is the metrics' time
+  bool within_budget = false;             // the JOD budget and, when there is one, the appearance threshold
+  double seconds = 0.0;                   // decoding is done up front; this is the metrics' time
+  std::optional<RenderedScore> rendered;  // when the rendered JOD was computed for it
 };
 
 class CandidateGrid : public CandidateEvaluator {
@@ -74,7 +84,12 @@ class CandidateGrid : public CandidateEvaluator {
   bool evaluated(const GridIndex& c) const { return done_[at(c)]; }
   const CandidateRecord& record(const GridIndex& c) const { return records_[at(c)]; }
   // A full-resolution candidate at any qp, in the grid or not (the baselines), scored on demand.
-  CandidateRecord score_full_resolution(int qp);
+  // With `rendered`, its rendered JOD too (needs GridOptions::rendered).
+  CandidateRecord score_full_resolution(int qp, bool rendered = false);
+  // The rendered JOD of a grid candidate, computed once and kept in its record (which must have
+  // been evaluated). Throws std::logic_error without GridOptions::rendered.
+  const RenderedScore& render_candidate(const GridIndex& c);
+  const RenderedScorer* rendered_scorer() const { return rendered_.get(); }
   const lod::LodLevel& level(std::size_t i) const { return (*levels_)[i]; }
   const CandidateSource& source() const { return *source_; }
   const GridOptions& options() const { return options_; }
@@ -104,6 +119,7 @@ class CandidateGrid : public CandidateEvaluator {
   std::vector<CandidateRecord> records_;
   std::vector<char> done_;
   std::unique_ptr<ReferenceScorer> scorer_;
+  std::unique_ptr<RenderedScorer> rendered_;
 };
 
 }  // namespace jt::tuner

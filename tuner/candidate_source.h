@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "codecs/draco_codec.h"
+#include "core/gltf_asset.h"
 #include "lod/simplify.h"
 
 namespace jt::tuner {
@@ -38,6 +39,9 @@ class CandidateSource {
   virtual std::size_t uncompressed_bytes() const = 0;
   // The geometry's share of that (all of it for a bare mesh).
   virtual std::size_t uncompressed_geometry_bytes() const = 0;
+  // The glTF asset the candidates are written back into (nullptr for a bare mesh): what the
+  // rendered JOD draws, with its materials and textures.
+  virtual std::shared_ptr<const GltfAsset> gltf_asset() const { return nullptr; }
 };
 
 // Today's bare-mesh source: codecs::encode of one mesh, .glb or .drc by the output's extension.

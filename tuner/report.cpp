@@ -85,6 +85,12 @@ nlohmann::json candidate_json(const CandidateRecord& r) {
   if (j.has_msdm2) predictions["msdm2"] = candidate_jod_json(j.msdm2);
   if (j.has_fmpd) predictions["fmpd"] = candidate_jod_json(j.fmpd);
   c["predictions"] = predictions;
+  if (r.rendered) {
+    c["rendered_jod"] = r.rendered->jod;
+    c["rendered_view_cvvdp"] = r.rendered->view_cvvdp;
+    c["rendered_worst_view"] = r.rendered->worst_view;
+    c["rendered_seconds"] = r.rendered->seconds;
+  }
   c["seconds"] = r.seconds;
   return c;
 }
@@ -123,8 +129,20 @@ nlohmann::json tune_report(const InputFacts& input, const TuneOptions& options, 
       {"qn", g.encode.qn},
       {"qt", g.encode.qt},
       {"speed", g.encode.speed},
-      {"quantization_type", retarget::TypeTable{}.quantization},
-      {"simplification_type", retarget::TypeTable{}.simplification}};
+      {"quantization_type", g.params ? g.params->types.quantization : retarget::TypeTable{}.quantization},
+      {"simplification_type",
+       g.params ? g.params->types.simplification : retarget::TypeTable{}.simplification},
+      {"params", g.params ? nlohmann::json(g.params->path) : nlohmann::json("shipped")}};
+  if (result.rendered) {
+    const RenderedOptions& ro = *result.rendered;
+    report["parameters"]["rendered"] = {{"views", ro.views},
+                                        {"display", ro.viewing.display.name},
+                                        {"visual_angle_deg", ro.viewing.visual_angle_deg},
+                                        {"image_side", ro.viewing.image_side()},
+                                        {"samples_per_side", ro.settings.samples_per_side},
+                                        {"aggregate", "worst view"},
+                                        {"check", options.check_rendered}};
+  }
 
   nlohmann::json candidates = nlohmann::json::array();
   for (const auto& r : result.candidates) candidates.push_back(candidate_json(r));
@@ -149,6 +167,7 @@ nlohmann::json tune_report(const InputFacts& input, const TuneOptions& options, 
                         {"saved_geometry_bytes", b.saved_geometry_bytes},
                         {"saved_geometry_fraction", b.saved_geometry_fraction}};
     if (b.qp) j["qp"] = b.qp;
+    if (b.rendered_jod) j["rendered_jod"] = *b.rendered_jod;
     baselines.push_back(j);
   }
   report["baselines"] = baselines;
@@ -226,6 +245,11 @@ std::string tune_summary(const InputFacts& input, const TuneOptions& options, co
                 format_bytes(c.bytes).c_str(), to_string(options.grid.container).c_str(), c.judgement.jod,
                 c.judgement.decided_metric.c_str(), c.judgement.extrapolated ? ", extrapolated" : "");
   out << buf;
+  if (c.rendered) {
+    std::snprintf(buf, sizeof buf, "  rendered JOD %.3f (ColorVideoVDP, worst of %zu views: view %zu)\n",
+                  c.rendered->jod, c.rendered->view_cvvdp.size(), c.rendered->worst_view);
+    out << buf;
+  }
   if (std::isfinite(c.metrics.appearance)) {
     std::snprintf(buf, sizeof buf, "  appearance error %.4g\n", c.metrics.appearance);
     out << buf;
@@ -240,6 +264,10 @@ std::string tune_summary(const InputFacts& input, const TuneOptions& options, co
                   b.saved_bytes >= 0 ? "saves" : "costs", delta.c_str(), b.saved_bytes >= 0 ? "" : " more",
                   100.0 * std::fabs(b.saved_fraction), 100.0 * b.saved_geometry_fraction);
     out << buf;
+    if (b.rendered_jod) {
+      std::snprintf(buf, sizeof buf, "     %-24s rendered JOD %7.3f\n", "", *b.rendered_jod);
+      out << buf;
+    }
   }
   return out.str();
 }

@@ -13,7 +13,8 @@ MetricChoice parse_metric_choice(const std::string& name) {
   if (name == "both" || name == "msdm2,fmpd" || name == "fmpd,msdm2") return MetricChoice::Both;
   if (name == "msdm2") return MetricChoice::Msdm2;
   if (name == "fmpd") return MetricChoice::Fmpd;
-  throw std::runtime_error("unknown metric '" + name + "' (expected msdm2, fmpd or both)");
+  if (name == "cvvdp") return MetricChoice::Cvvdp;
+  throw std::runtime_error("unknown metric '" + name + "' (expected msdm2, fmpd, both or cvvdp)");
 }
 
 std::string to_string(MetricChoice choice) {
@@ -22,6 +23,8 @@ std::string to_string(MetricChoice choice) {
       return "msdm2";
     case MetricChoice::Fmpd:
       return "fmpd";
+    case MetricChoice::Cvvdp:
+      return "cvvdp";
     case MetricChoice::Both:
       break;
   }
@@ -32,8 +35,10 @@ ReferenceScorer::ReferenceScorer(const Mesh& reference, MetricChoice choice,
                                  std::optional<metric::Shading> shading)
     : choice_(choice), shading_(shading) {
   const Mesh geometry = reference.geometry_only();
-  if (choice != MetricChoice::Fmpd) msdm2_ = std::make_unique<metric::Msdm2Reference>(geometry);
-  if (choice != MetricChoice::Msdm2) fmpd_ = std::make_unique<metric::FmpdReference>(geometry);
+  if (choice == MetricChoice::Both || choice == MetricChoice::Msdm2)
+    msdm2_ = std::make_unique<metric::Msdm2Reference>(geometry);
+  if (choice == MetricChoice::Both || choice == MetricChoice::Fmpd)
+    fmpd_ = std::make_unique<metric::FmpdReference>(geometry);
   if (shading) {
     metric::AppearanceOptions o;
     o.shading = *shading;
@@ -70,13 +75,17 @@ void check_appearance_threshold(const std::optional<double>& threshold,
 }
 
 Judgement judge(const MetricValues& values, retarget::CandidateKind kind, const retarget::Viewing& viewing,
-                retarget::DistanceModel model, const retarget::TypeTable& types) {
+                retarget::DistanceModel model, const retarget::TypeTable& types,
+                const std::vector<retarget::ModelParams>* params_table) {
   Judgement j;
   j.has_msdm2 = std::isfinite(values.msdm2);
   j.has_fmpd = std::isfinite(values.fmpd);
   if (!j.has_msdm2 && !j.has_fmpd) throw std::logic_error("judge: no metric value to predict from");
-  if (j.has_msdm2) j.msdm2 = retarget::predict_candidate("MSDM2", kind, values.msdm2, viewing, model, types);
-  if (j.has_fmpd) j.fmpd = retarget::predict_candidate("FMPD", kind, values.fmpd, viewing, model, types);
+  const std::vector<retarget::ModelParams>& table = params_table ? *params_table : retarget::fitted_params();
+  if (j.has_msdm2)
+    j.msdm2 = retarget::predict_candidate(table, "MSDM2", kind, values.msdm2, viewing, model, types);
+  if (j.has_fmpd)
+    j.fmpd = retarget::predict_candidate(table, "FMPD", kind, values.fmpd, viewing, model, types);
   const bool msdm2_decides =
       j.has_msdm2 && (!j.has_fmpd || std::fabs(j.msdm2.decided.jod) >= std::fabs(j.fmpd.decided.jod));
   const retarget::JodPrediction& decided = msdm2_decides ? j.msdm2.decided : j.fmpd.decided;

@@ -6,6 +6,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "core/mesh.h"
 #include "metric/appearance_shading.h"
@@ -19,9 +20,11 @@ class AppearanceReference;
 
 namespace jt::tuner {
 
-// Which metrics decide. Both: the larger |JOD| of the two predictions (retarget's rule).
-enum class MetricChoice { Both, Msdm2, Fmpd };
-MetricChoice parse_metric_choice(const std::string& name);  // "both" | "msdm2,fmpd" | "msdm2" | "fmpd"
+// Which metrics decide. Both: the larger |JOD| of the two predictions (retarget's rule). Cvvdp: the
+// rendered JOD (tuner/rendered_scorer.h) alone; no geometric metric is computed.
+enum class MetricChoice { Both, Msdm2, Fmpd, Cvvdp };
+// "both" | "msdm2,fmpd" | "msdm2" | "fmpd" | "cvvdp"
+MetricChoice parse_metric_choice(const std::string& name);
 std::string to_string(MetricChoice choice);
 
 struct MetricValues {
@@ -76,8 +79,10 @@ struct Judgement {
 
 // Quantized only → quantization parameters; simplified (and quantized) → both types, larger |JOD|;
 // both metrics → larger |JOD|, MSDM2 first on a tie.
+// `params_table`: calibrated parameters (tune --params) instead of the shipped table.
 Judgement judge(const MetricValues& values, retarget::CandidateKind kind, const retarget::Viewing& viewing,
                 retarget::DistanceModel model = retarget::DistanceModel::Fitted,
-                const retarget::TypeTable& types = retarget::TypeTable{});
+                const retarget::TypeTable& types = retarget::TypeTable{},
+                const std::vector<retarget::ModelParams>* params_table = nullptr);
 
 }  // namespace jt::tuner

@@ -43,6 +43,7 @@ Baseline make_baseline(const std::string& name, const std::string& description, 
   b.jod = r.judgement.jod;
   b.metrics = r.metrics;
   b.within_budget = r.within_budget;
+  if (r.rendered) b.rendered_jod = r.rendered->jod;
   return b;
 }
 
@@ -58,7 +59,16 @@ TuneRun tune(const Mesh& mesh, const TuneOptions& options, std::unique_ptr<Candi
   if (!(out.me > 0.0)) throw std::runtime_error("mesh has a degenerate bounding box");
   out.viewing = options.viewing.resolve(out.me);
 
-  run.grid = std::make_unique<CandidateGrid>(std::move(source), mesh, options.grid, out.viewing,
+  GridOptions grid_options = options.grid;
+  const bool rendered = options.check_rendered || grid_options.metric == MetricChoice::Cvvdp;
+  if (rendered) {
+    // The views span the same visual angle the geometric model is told, so both judge one scene.
+    RenderedOptions ro = options.rendered;
+    ro.viewing.visual_angle_deg = out.viewing.visual_angle_deg;
+    grid_options.rendered = ro;
+    out.rendered = ro;
+  }
+  run.grid = std::make_unique<CandidateGrid>(std::move(source), mesh, grid_options, out.viewing,
                                              options.search.threshold, options.search.appearance_threshold);
   CandidateGrid& grid = *run.grid;
   out.levels = grid.num_levels();
@@ -70,16 +80,19 @@ TuneRun tune(const Mesh& mesh, const TuneOptions& options, std::unique_ptr<Candi
   const double scoring_before = grid.scoring_seconds;
   out.baselines.push_back(make_baseline("draco_default_qp11",
                                         "Draco's default position quantization (11 bits), full resolution",
-                                        grid.score_full_resolution(11)));
+                                        grid.score_full_resolution(11, rendered)));
   out.baselines.push_back(
       make_baseline("gltfpack_default_14bit",
                     "gltfpack's default 14 position bits, encoded with Draco at qp 14, full resolution",
-                    grid.score_full_resolution(14)));
+                    grid.score_full_resolution(14, rendered)));
   Baseline raw;
   raw.name = "uncompressed";
   raw.description = "the original as an uncompressed GLB (float32 positions, uint32 indices)";
   raw.bytes = grid.source().uncompressed_bytes();
   raw.geometry_bytes = grid.source().uncompressed_geometry_bytes();
+  // The uncompressed file is the reference geometry itself, and the renderer is deterministic, so
+  // its views are the reference's byte for byte: ColorVideoVDP's 10, i.e. 0 here.
+  if (rendered) raw.rendered_jod = 0.0;
   out.baselines.push_back(raw);
   out.timings.baselines = seconds_since(baseline_start) - (grid.scoring_seconds - scoring_before);
 
@@ -120,6 +133,11 @@ TuneRun tune(const Mesh& mesh, const TuneOptions& options, std::unique_ptr<Candi
       if (r.judgement.jod > b.judgement.jod || (r.judgement.jod == b.judgement.jod && r.bytes < b.bytes))
         out.chosen = i;
     }
+  }
+
+  if (out.chosen && options.check_rendered) {
+    grid.render_candidate(out.candidate_index[*out.chosen]);
+    out.candidates[*out.chosen] = grid.record(out.candidate_index[*out.chosen]);
   }
 
   if (out.chosen) {

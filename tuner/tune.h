@@ -18,6 +18,12 @@ struct TuneOptions {
   ViewingSpec viewing;
   // mode, threshold (JOD ≥ −threshold), margin, appearance threshold (needs grid.shading)
   SearchOptions search;
+  // The rendered JOD's views, display and samples (its visual angle is the tune's, resolved).
+  // Used when grid.metric is Cvvdp (the inner loop) or check_rendered is set.
+  RenderedOptions rendered;
+  // tune --check cvvdp: the chosen candidate and the baselines get their rendered JOD, which does
+  // not change the choice.
+  bool check_rendered = false;
   // Called after every scoring round with (candidates scored so far, grid size).
   std::function<void(std::size_t, std::size_t)> progress;
 };
@@ -30,7 +36,8 @@ struct Baseline {
   std::size_t bytes = 0;
   std::size_t geometry_bytes = 0;  // the geometry's share of bytes (Draco streams, or uncompressed)
   double jod = 0.0;
-  MetricValues metrics;  // NaN for uncompressed (it is the original)
+  MetricValues metrics;                // NaN for uncompressed (it is the original)
+  std::optional<double> rendered_jod;  // when the rendered JOD was computed
   bool within_budget = true;
   // What the chosen candidate saves against it (negative when the baseline is smaller).
   long long saved_bytes = 0;
@@ -59,6 +66,8 @@ struct TuneResult {
   std::vector<Baseline> baselines;
   SearchResult search;
   TuneTimings timings;
+  // The rendered JOD's settings, with the resolved visual angle, when it was used.
+  std::optional<RenderedOptions> rendered;
 };
 
 // The grid stays alive so the chosen candidate can be written.

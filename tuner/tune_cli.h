@@ -93,7 +93,9 @@ struct GridCli {
            "Draco position bits: FIRST:LAST[:STEP] or a list (glTF assets: bits over the asset's largest "
            "bounding-box side, one grid shared by every primitive)")
         ->capture_default_str();
-    app.add_option("--metric", metric, "msdm2, fmpd or both (both: the larger |JOD| decides)")
+    app.add_option("--metric", metric,
+                   "msdm2, fmpd or both (both: the larger |JOD| decides); tune also takes cvvdp (the "
+                   "rendered JOD: ColorVideoVDP on rendered views)")
         ->capture_default_str();
     app.add_option("--container", container, "size that counts: glb or drc")
         ->check(CLI::IsMember({"glb", "drc"}))
@@ -114,11 +116,14 @@ struct GridCli {
         ->capture_default_str();
   }
 
-  GridOptions options(retarget::DistanceModel model) const {
+  // `rendered_ok`: the command renders (tune); the others have no rendered JOD to decide with.
+  GridOptions options(retarget::DistanceModel model, bool rendered_ok = false) const {
     GridOptions g;
     g.ratios = parse_ratio_list(ratios);
     g.qps = parse_qp_list(qp);
     g.metric = parse_metric_choice(metric);
+    if (g.metric == MetricChoice::Cvvdp && !rendered_ok)
+      throw std::runtime_error("--metric cvvdp: only tune renders candidates (use msdm2, fmpd or both)");
     g.container = parse_container(container);
     g.distance_model = model;
     g.attributes.normal_auto = qn == "auto";
@@ -167,6 +172,43 @@ struct AppearanceCli {
     if (!shading.empty()) s = metric::parse_shading(shading);
     check_appearance_threshold(threshold, s);
     return s;
+  }
+};
+
+// The rendered JOD's options (tune): --check cvvdp, --views, --display, --render-samples, and
+// --params (calibrated retargeting parameters from `jodtune calibrate`).
+struct RenderedCli {
+  std::string check, display = "standard_fhd", params;
+  int views = render::kDefaultViews, samples = render::RenderSettings{}.samples_per_side;
+
+  void add(CLI::App& app) {
+    app.add_option("--check", check,
+                   "cvvdp: also give the chosen candidate and the baselines their rendered JOD "
+                   "(ColorVideoVDP on rendered views; does not change the choice)");
+    app.add_option("--views", views, "rendered JOD: how many of the documented views (1-14)")
+        ->capture_default_str();
+    app.add_option("--display", display, "rendered JOD: display model (standard_fhd or standard_4k)")
+        ->capture_default_str();
+    app.add_option("--render-samples", samples, "rendered JOD: samples per pixel side")
+        ->capture_default_str();
+    app.add_option("--params", params,
+                   "retargeting parameters from `jodtune calibrate` instead of the shipped table");
+  }
+  bool check_rendered() const {
+    if (!check.empty() && check != "cvvdp")
+      throw std::runtime_error("--check " + check + ": the only check is cvvdp");
+    return check == "cvvdp";
+  }
+  RenderedOptions options() const {
+    RenderedOptions o;
+    o.viewing.display = render::display_by_name(display);
+    o.views = views;
+    o.settings.samples_per_side = samples;
+    return o;
+  }
+  std::shared_ptr<const CalibratedParams> params_file() const {
+    if (params.empty()) return nullptr;
+    return std::make_shared<const CalibratedParams>(read_params_file(params));
   }
 };
 

@@ -1,0 +1,106 @@
+#include "tuner/rendered_scorer.h"
+
+#include <tbb/parallel_for.h>
+
+#include <algorithm>
+#include <chrono>
+#include <stdexcept>
+
+namespace jt::tuner {
+
+namespace {
+double seconds_since(std::chrono::steady_clock::time_point start) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+void check_options(const RenderedOptions& o) {
+  const int max_views = static_cast<int>(render::view_directions().size());
+  if (o.views < 1 || o.views > max_views)
+    throw std::invalid_argument("--views must be in 1.." + std::to_string(max_views) + ", got " +
+                                std::to_string(o.views));
+  if (!(o.viewing.visual_angle_deg > 0 && o.viewing.visual_angle_deg < 170))
+    throw std::invalid_argument("rendered JOD: visual angle must be in (0, 170) degrees, got " +
+                                std::to_string(o.viewing.visual_angle_deg));
+}
+}  // namespace
+
+metric::cvvdp::Image to_cvvdp_image(const render::RgbImage& image) {
+  metric::cvvdp::Image out;
+  out.width = image.width;
+  out.height = image.height;
+  out.rgb.resize(image.rgb.size());
+  for (std::size_t i = 0; i < image.rgb.size(); ++i) out.rgb[i] = float(image.rgb[i]) / 255.0f;
+  return out;
+}
+
+RenderedScorer::RenderedScorer(const Mesh& reference, const RenderedOptions& options)
+    : options_(options), display_(metric::cvvdp::display_model(options.viewing.display.name)) {
+  check_options(options_);
+  prepare(render::build_scene(reference, "reference"));
+}
+
+RenderedScorer::RenderedScorer(std::shared_ptr<const GltfAsset> asset, const RenderedOptions& options)
+    : options_(options),
+      display_(metric::cvvdp::display_model(options.viewing.display.name)),
+      asset_(std::move(asset)) {
+  check_options(options_);
+  materials_ = render::load_materials(*asset_);
+  prepare(render::build_scene(
+      *asset_, [this](std::size_t i) -> const PrimitiveGeometry& { return asset_->primitives[i].geometry; },
+      materials_));
+}
+
+RenderedScorer::~RenderedScorer() = default;
+
+void RenderedScorer::prepare(const render::Scene& reference) {
+  const auto start = std::chrono::steady_clock::now();
+  cameras_ = render::frame_views(reference.center, reference.radius, options_.views, options_.viewing);
+  std::vector<std::unique_ptr<metric::cvvdp::Reference>> refs(cameras_.size());
+  tbb::parallel_for(std::size_t(0), cameras_.size(), [&](std::size_t k) {
+    refs[k] = std::make_unique<metric::cvvdp::Reference>(
+        to_cvvdp_image(render::render(reference, cameras_[k], options_.settings)), display_);
+  });
+  for (auto& r : refs) references_.push_back(std::move(*r));
+  reference_seconds_ = seconds_since(start);
+}
+
+RenderedScore RenderedScorer::score_scene(const render::Scene& scene) const {
+  const auto start = std::chrono::steady_clock::now();
+  RenderedScore s;
+  s.view_cvvdp.resize(cameras_.size());
+  tbb::parallel_for(std::size_t(0), cameras_.size(), [&](std::size_t k) {
+    s.view_cvvdp[k] =
+        references_[k].compare(to_cvvdp_image(render::render(scene, cameras_[k], options_.settings))).jod;
+  });
+  for (std::size_t k = 1; k < s.view_cvvdp.size(); ++k)
+    if (s.view_cvvdp[k] < s.view_cvvdp[s.worst_view]) s.worst_view = k;
+  s.cvvdp_jod = s.view_cvvdp[s.worst_view];
+  // ColorVideoVDP can exceed 10 by rounding for identical images; the tuner's scale stops at 0.
+  s.jod = std::min(0.0, s.cvvdp_jod - 10.0);
+  s.seconds = seconds_since(start);
+  return s;
+}
+
+RenderedScore RenderedScorer::score_mesh(const Mesh& candidate) const {
+  if (asset_) throw std::logic_error("rendered scorer: built on an asset, given a bare mesh");
+  return score_scene(render::build_scene(candidate, "candidate"));
+}
+
+RenderedScore RenderedScorer::score_primitives(const std::vector<PrimitiveGeometry>& primitives) const {
+  if (!asset_) throw std::logic_error("rendered scorer: built on a bare mesh, given asset primitives");
+  if (primitives.size() != asset_->primitives.size())
+    throw std::logic_error("rendered scorer: the candidate has " + std::to_string(primitives.size()) +
+                           " primitives, the asset " + std::to_string(asset_->primitives.size()));
+  return score_scene(render::build_scene(
+      *asset_,
+      [&](std::size_t i) -> const PrimitiveGeometry& {
+        return asset_->primitives[i].tuned ? primitives[i] : asset_->primitives[i].geometry;
+      },
+      materials_));
+}
+
+RenderedScore RenderedScorer::score(const codecs::Encoded& candidate) const {
+  return asset_ ? score_primitives(candidate.primitives) : score_mesh(candidate.decoded);
+}
+
+}  // namespace jt::tuner

@@ -1,0 +1,83 @@
+// The rendered JOD: a candidate judged by what the viewer sees. The reference (a glTF asset with its
+// materials and textures, or a bare mesh with the renderer's default material) is rendered once from
+// a fixed set of views (render/camera.h) at the tune's visual angle on a display model, and the
+// ColorVideoVDP reference side of every view is kept (metric/cvvdp/cvvdp.h); a candidate is rendered
+// from the same cameras (framed on the ORIGINAL's bounds, so a shrunken or shifted candidate is seen
+// as such) and compared view by view.
+//
+// Aggregate: the WORST view (lowest ColorVideoVDP JOD), not the mean. The tuner's budget is a promise
+// ("no worse than -1 JOD"), and a viewer who turns the object is not shielded from a damaged side by
+// the undamaged ones: a simplification that collapses one silhouette would be averaged away by the
+// mean over six views. Taking the worst is also the rule the geometric side already follows (the
+// larger |JOD| of MSDM2 and FMPD, of the quantization and simplification predictions decides).
+//
+// Scale: the tuner's JOD is 0 for an invisible change and negative for worse ones, so
+// rendered_jod = cvvdp_jod - 10.
+#pragma once
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "codecs/draco_codec.h"
+#include "core/gltf_asset.h"
+#include "core/mesh.h"
+#include "metric/cvvdp/cvvdp.h"
+#include "render/renderer.h"
+
+namespace jt::tuner {
+
+struct RenderedOptions {
+  // The visual angle (degrees) the object spans and the display that turns it into pixels; the
+  // display's name also picks ColorVideoVDP's display model (standard_fhd, standard_4k).
+  render::ViewingCondition viewing;
+  int views = render::kDefaultViews;  // the first `views` of render::view_directions()
+  render::RenderSettings settings;
+};
+
+struct RenderedScore {
+  std::vector<double> view_cvvdp;  // ColorVideoVDP JOD of each view (10 = indistinguishable)
+  std::size_t worst_view = 0;
+  double cvvdp_jod = 10;  // the worst view's
+  double jod = 0;         // cvvdp_jod - 10: the tuner's scale (<= 0)
+  double seconds = 0;     // rendering and comparing this candidate
+};
+
+class RenderedScorer {
+ public:
+  // Throws std::invalid_argument on bad options, MeshIoError when the reference draws nothing.
+  RenderedScorer(const Mesh& reference, const RenderedOptions& options);
+  RenderedScorer(std::shared_ptr<const GltfAsset> asset, const RenderedOptions& options);
+  ~RenderedScorer();
+
+  // A bare mesh candidate (drawn with the default material).
+  RenderedScore score_mesh(const Mesh& candidate) const;
+  // A candidate of the asset: the decoded geometry of each of asset.primitives (empty for untuned
+  // primitives, which are drawn as read).
+  RenderedScore score_primitives(const std::vector<PrimitiveGeometry>& primitives) const;
+  // Either, by what the scorer was built on: Encoded::primitives for assets, Encoded::decoded otherwise.
+  RenderedScore score(const codecs::Encoded& candidate) const;
+  // Any scene, seen from the reference's cameras.
+  RenderedScore score_scene(const render::Scene& scene) const;
+
+  bool renders_asset() const { return asset_ != nullptr; }
+  const std::vector<render::Camera>& cameras() const { return cameras_; }
+  const RenderedOptions& options() const { return options_; }
+  double reference_seconds() const { return reference_seconds_; }
+
+ private:
+  void prepare(const render::Scene& reference);
+
+  RenderedOptions options_;
+  metric::cvvdp::DisplayModel display_;
+  std::shared_ptr<const GltfAsset> asset_;
+  std::shared_ptr<const render::MaterialSet> materials_;  // the asset's, decoded once
+  std::vector<render::Camera> cameras_;
+  std::vector<metric::cvvdp::Reference> references_;
+  double reference_seconds_ = 0;
+};
+
+// 8-bit sRGB -> ColorVideoVDP's display-encoded floats in [0, 1].
+metric::cvvdp::Image to_cvvdp_image(const render::RgbImage& image);
+
+}  // namespace jt::tuner
