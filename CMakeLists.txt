@@ -44,6 +44,22 @@ target_link_libraries(jodtune_lib INTERFACE jodtune_tuner jodtune_lod jodtune_co
 
 add_subdirectory(cli)
 
+# The Python module (python/): built by default when pybind11 is installed. It is built for
+# Debian's interpreter, which is the one that sees Debian's python3-distributed, not whatever
+# python3 comes first on PATH (often a pyenv build).
+if(NOT DEFINED Python_EXECUTABLE AND EXISTS /usr/bin/python3)
+  set(Python_EXECUTABLE /usr/bin/python3)
+endif()
+set(PYBIND11_FINDPYTHON ON)
+find_package(pybind11 CONFIG QUIET)
+option(JODTUNE_BUILD_PYTHON "Build the jodtune Python module into build/python" ${pybind11_FOUND})
+if(JODTUNE_BUILD_PYTHON)
+  if(NOT pybind11_FOUND)
+    message(FATAL_ERROR "JODTUNE_BUILD_PYTHON needs pybind11 (Debian: pybind11-dev python3-dev)")
+  endif()
+  add_subdirectory(python)
+endif()
+
 if(JODTUNE_BUILD_TESTS)
   enable_testing()
   find_package(GTest REQUIRED)

@@ -4,6 +4,7 @@
 #include <nlohmann/json.hpp>
 
 #include "cli/command_registry.h"
+#include "cli/json_commands.h"
 #include "core/file_bytes.h"
 #include "core/gltf_asset.h"
 #include "core/gltf_scene_facts.h"
@@ -121,5 +122,11 @@ jt::cli::RegisterCommand reg{
         return 0;
       };
     }};
+
+jt::cli::RegisterJsonCommand json_reg{"info", [](CLI::App& app) {
+                                        auto path = std::make_shared<std::string>();
+                                        app.add_option("mesh", *path, "Mesh file")->required();
+                                        return [=]() { return mesh_facts(*path); };
+                                      }};
 
 }  // namespace

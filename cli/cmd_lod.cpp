@@ -4,6 +4,7 @@
 #include <memory>
 
 #include "cli/command_registry.h"
+#include "cli/json_commands.h"
 #include "core/file_bytes.h"
 #include "core/mesh_io.h"
 #include "tuner/candidate_grid.h"
@@ -26,7 +27,14 @@ struct LodArgs {
   jt::tuner::AppearanceCli appearance;
 };
 
-int run_lod(const LodArgs& a) {
+struct LodOutcome {
+  jt::tuner::LodTable table;
+  jt::tuner::LodTableOptions options;
+  nlohmann::json json;
+};
+
+// The table and the files it leaves (--out-dir, --report), for the command and the Python module.
+LodOutcome build_and_write(const LodArgs& a) {
   using namespace jt::tuner;
   const TuneInput input = load_tune_input(a.mesh);
   const jt::LoadedMesh& loaded = input.loaded;
@@ -53,12 +61,21 @@ int run_lod(const LodArgs& a) {
   j["input"] = {
       {"path", a.mesh}, {"vertices", loaded.mesh.num_vertices()}, {"faces", loaded.mesh.num_faces()}};
   if (!a.report.empty()) jt::write_file_atomically(a.report, j.dump(2) + "\n");
+  return {std::move(table), o, std::move(j)};
+}
+
+int run_lod(const LodArgs& a) {
+  using namespace jt::tuner;
+  const LodOutcome outcome = build_and_write(a);
+  const LodTable& table = outcome.table;
+  const LodTableOptions& o = outcome.options;
+  const nlohmann::json& j = outcome.json;
   if (a.json) {
     std::cout << j.dump() << "\n";
     return 0;
   }
   std::printf("%s: %zu triangles, me = %.4g, camera fov %.1f deg; %s criterion, delta = %.2f JOD\n",
-              a.mesh.c_str(), loaded.mesh.num_faces(), table.me, o.viewing.fov_deg,
+              a.mesh.c_str(), j["input"]["faces"].get<std::size_t>(), table.me, o.viewing.fov_deg,
               to_string(o.criterion).c_str(), o.threshold);
   std::printf(
       "%5s %8s %9s %4s %10s %12s %10s %10s %10s %8s%s\n", "level", "ratio", "faces", "qp", "bytes",
@@ -84,30 +101,40 @@ int run_lod(const LodArgs& a) {
   return 0;
 }
 
+void add_lod_options(CLI::App& app, LodArgs* a) {
+  app.add_option("mesh", a->mesh, "input mesh")->required();
+  app.add_option("--ratios", a->ratios, "levels as fractions of the triangles")->capture_default_str();
+  app.add_option("--qp", a->qp,
+                 "Draco-encode every level at N bits, or 'auto': per level the cheapest qp "
+                 "within budget at its swap distance (default: uncompressed)");
+  app.add_option("--auto-qp", a->auto_qps, "qps --qp auto chooses from")->capture_default_str();
+  app.add_option("--criterion", a->criterion,
+                 "cumulative: JOD(L0->Li) >= -i*delta; step: JOD(L(i-1)->Li) >= -delta")
+      ->check(CLI::IsMember({"cumulative", "step"}))
+      ->capture_default_str();
+  app.add_option("--threshold", a->threshold, "delta, JOD per swap")->capture_default_str();
+  app.add_option("--metric", a->metric, "msdm2, fmpd or both")->capture_default_str();
+  a->appearance.add(app,
+                    "under --qp auto a qp must keep the level's appearance error <= X; otherwise "
+                    "levels are only flagged");
+  a->viewing.add(app);
+  app.add_option("--out-dir", a->out_dir, "write level_<i>.glb files and lod.json here");
+  app.add_option("--report", a->report, "write the table as JSON");
+  app.add_flag("--json", a->json, "print the table as one JSON object on stdout");
+}
+
 jt::cli::RegisterCommand reg{
     "lod", "build QEM levels of detail with perceptual swap distances (Unity/Unreal terms too)",
     [](CLI::App& app) {
       auto a = std::make_shared<LodArgs>();
-      app.add_option("mesh", a->mesh, "input mesh")->required();
-      app.add_option("--ratios", a->ratios, "levels as fractions of the triangles")->capture_default_str();
-      app.add_option("--qp", a->qp,
-                     "Draco-encode every level at N bits, or 'auto': per level the cheapest qp "
-                     "within budget at its swap distance (default: uncompressed)");
-      app.add_option("--auto-qp", a->auto_qps, "qps --qp auto chooses from")->capture_default_str();
-      app.add_option("--criterion", a->criterion,
-                     "cumulative: JOD(L0->Li) >= -i*delta; step: JOD(L(i-1)->Li) >= -delta")
-          ->check(CLI::IsMember({"cumulative", "step"}))
-          ->capture_default_str();
-      app.add_option("--threshold", a->threshold, "delta, JOD per swap")->capture_default_str();
-      app.add_option("--metric", a->metric, "msdm2, fmpd or both")->capture_default_str();
-      a->appearance.add(app,
-                        "under --qp auto a qp must keep the level's appearance error <= X; otherwise "
-                        "levels are only flagged");
-      a->viewing.add(app);
-      app.add_option("--out-dir", a->out_dir, "write level_<i>.glb files and lod.json here");
-      app.add_option("--report", a->report, "write the table as JSON");
-      app.add_flag("--json", a->json, "print the table as one JSON object on stdout");
+      add_lod_options(app, a.get());
       return [a]() { return run_lod(*a); };
     }};
+
+jt::cli::RegisterJsonCommand json_reg{"lod", [](CLI::App& app) {
+                                        auto a = std::make_shared<LodArgs>();
+                                        add_lod_options(app, a.get());
+                                        return [a]() { return build_and_write(*a).json; };
+                                      }};
 
 }  // namespace

@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "cli/command_registry.h"
+#include "cli/json_commands.h"
 #include "core/mesh_io.h"
 #include "core/mesh_writers.h"
 #include "metric/catalog.h"
@@ -74,7 +75,12 @@ void print_text(const Scored& s, const std::string& direction) {
 }
 
 // Two images: ColorVideoVDP on the named display, the only image metric.
-int run_images(const MetricOptions& o) {
+struct ImageOutcome {
+  nlohmann::json json;
+  double pixels_per_degree = 0.0;
+};
+
+ImageOutcome compare_images(const MetricOptions& o) {
   namespace cv = jt::metric::cvvdp;
   if (!cv::is_image_file(o.reference) || !cv::is_image_file(o.test))
     throw std::invalid_argument((cv::is_image_file(o.reference) ? o.test : o.reference) +
@@ -91,16 +97,109 @@ int run_images(const MetricOptions& o) {
                                 std::to_string(reference.width) + "x" + std::to_string(reference.height));
   const cv::Result result = cv::cvvdp(reference, test, display);
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return {{{"reference", o.reference},
+           {"test", o.test},
+           {"metric", "cvvdp"},
+           {"display", o.display},
+           {"jod", result.jod},
+           {"seconds", seconds}},
+          display.pixels_per_degree()};
+}
+
+int run_images(const MetricOptions& o) {
+  const ImageOutcome r = compare_images(o);
   if (o.json) {
-    const nlohmann::json j{{"reference", o.reference}, {"test", o.test},    {"metric", "cvvdp"},
-                           {"display", o.display},     {"jod", result.jod}, {"seconds", seconds}};
-    std::cout << j.dump() << "\n";
+    std::cout << r.json.dump() << "\n";
     return 0;
   }
-  std::cout << "cvvdp: " << result.jod << " JOD (display " << o.display << ", " << display.pixels_per_degree()
-            << " pixels per degree)\n";
-  std::cout << "seconds: " << seconds << "\n";
+  std::cout << "cvvdp: " << r.json["jod"].get<double>() << " JOD (display " << o.display << ", "
+            << r.pixels_per_degree << " pixels per degree)\n";
+  std::cout << "seconds: " << r.json["seconds"].get<double>() << "\n";
   return 0;
+}
+
+struct MeshOutcome {
+  std::vector<Scored> scored;
+  std::vector<std::pair<std::string, std::string>> refused;
+  bool map_written = false;
+  double seconds = 0.0;  // since `start`: loading included when the caller loaded
+};
+
+// The chosen metrics on two meshes (and --map), shared by the files the command reads and the
+// arrays the Python module passes.
+MeshOutcome score_pair(const jt::Mesh& reference, const jt::Mesh& test, const MetricOptions& o,
+                       std::chrono::steady_clock::time_point start) {
+  const std::vector<const MetricInfo*> chosen =
+      jt::metric::parse_metric_list(o.metrics.empty() ? std::string("msdm2") : o.metrics);
+  jt::metric::MetricRequest request;
+  request.want_map = !o.map_path.empty();
+  request.appearance.shading = jt::metric::parse_shading(o.shading);
+  request.appearance.lebedev_points = o.lebedev_points;
+  request.surface_samples = o.samples;
+
+  jt::metric::SharedPairWork shared;
+  request.shared = &shared;
+  MeshOutcome out;
+  for (const MetricInfo* info : chosen) {
+    const auto t0 = std::chrono::steady_clock::now();
+    try {
+      jt::metric::MetricScore score = info->compute(reference, test, request);
+      out.scored.push_back({info, std::move(score),
+                            std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count()});
+    } catch (const jt::metric::NotApplicable& e) {
+      out.refused.emplace_back(info->name, e.what());
+    }
+  }
+  if (out.scored.empty()) {
+    // Nothing asked for can score this pair: that is the user's error, not an empty result.
+    std::string why;
+    for (const auto& [name, reason] : out.refused) why += (why.empty() ? "" : "; ") + reason;
+    throw std::invalid_argument(o.test + ": " + why);
+  }
+
+  std::vector<jt::PlyVertexProperty> map_properties;
+  for (const Scored& s : out.scored)
+    if (!s.score.test_map.empty()) map_properties.push_back({s.info->name, s.score.test_map});
+  out.map_written = request.want_map && !map_properties.empty();
+  if (request.want_map && !out.map_written)
+    throw std::invalid_argument("--map: none of the chosen metrics has a per-vertex map");
+  if (out.map_written) {
+    jt::Mesh colored = test;
+    // The first chosen metric with a map colours the mesh; every map is stored as a property.
+    colored.colors = jt::metric::distortion_colors(map_properties.front().values);
+    jt::save_ply(colored, o.map_path, map_properties);
+  }
+  out.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return out;
+}
+
+nlohmann::json mesh_json(const MetricOptions& o, const MeshOutcome& r) {
+  nlohmann::json metrics = nlohmann::json::object();
+  for (const Scored& s : r.scored) metrics[s.info->name] = to_json(s);
+  nlohmann::json j{
+      {"reference", o.reference}, {"test", o.test}, {"metrics", metrics}, {"seconds", r.seconds}};
+  if (!r.refused.empty()) {
+    nlohmann::json na = nlohmann::json::object();
+    for (const auto& [name, reason] : r.refused) na[name] = reason;
+    j["not_applicable"] = na;
+  }
+  if (r.map_written) j["map"] = o.map_path;
+  return j;
+}
+
+MeshOutcome score_files(const MetricOptions& o) {
+  if (o.reference.empty() || o.test.empty()) throw std::invalid_argument("metric: REF and TEST are required");
+  const auto start = std::chrono::steady_clock::now();
+  auto [loaded_reference, loaded_test] = jt::load_mesh_pair(o.reference, o.test);
+  return score_pair(loaded_reference.mesh, loaded_test.mesh, o, start);
+}
+
+nlohmann::json metric_json(const MetricOptions& o) {
+  if (o.list) throw std::invalid_argument("metric: --list prints the catalog; it has no JSON object");
+  if (o.reference.empty() || o.test.empty()) throw std::invalid_argument("metric: REF and TEST are required");
+  if (jt::metric::cvvdp::is_image_file(o.reference) || jt::metric::cvvdp::is_image_file(o.test))
+    return compare_images(o).json;
+  return mesh_json(o, score_files(o));
 }
 
 int run(const MetricOptions& o) {
@@ -111,73 +210,42 @@ int run(const MetricOptions& o) {
   if (o.reference.empty() || o.test.empty()) throw std::invalid_argument("metric: REF and TEST are required");
   if (jt::metric::cvvdp::is_image_file(o.reference) || jt::metric::cvvdp::is_image_file(o.test))
     return run_images(o);
-  const std::vector<const MetricInfo*> chosen =
-      jt::metric::parse_metric_list(o.metrics.empty() ? std::string("msdm2") : o.metrics);
-  const auto start = std::chrono::steady_clock::now();
-  auto [loaded_reference, loaded_test] = jt::load_mesh_pair(o.reference, o.test);
-  const jt::Mesh reference = std::move(loaded_reference.mesh);
-  const jt::Mesh test = std::move(loaded_test.mesh);
-
-  jt::metric::MetricRequest request;
-  request.want_map = !o.map_path.empty();
-  request.appearance.shading = jt::metric::parse_shading(o.shading);
-  request.appearance.lebedev_points = o.lebedev_points;
-  request.surface_samples = o.samples;
-
-  jt::metric::SharedPairWork shared;
-  request.shared = &shared;
-  std::vector<Scored> scored;
-  std::vector<std::pair<std::string, std::string>> refused;
-  for (const MetricInfo* info : chosen) {
-    const auto t0 = std::chrono::steady_clock::now();
-    try {
-      jt::metric::MetricScore score = info->compute(reference, test, request);
-      scored.push_back({info, std::move(score),
-                        std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count()});
-    } catch (const jt::metric::NotApplicable& e) {
-      refused.emplace_back(info->name, e.what());
-    }
-  }
-  if (scored.empty()) {
-    // Nothing asked for can score this pair: that is the user's error, not an empty result.
-    std::string why;
-    for (const auto& [name, reason] : refused) why += (why.empty() ? "" : "; ") + reason;
-    throw std::invalid_argument(o.test + ": " + why);
-  }
-
-  std::vector<jt::PlyVertexProperty> map_properties;
-  for (const Scored& s : scored)
-    if (!s.score.test_map.empty()) map_properties.push_back({s.info->name, s.score.test_map});
-  const bool map_written = request.want_map && !map_properties.empty();
-  if (request.want_map && !map_written)
-    throw std::invalid_argument("--map: none of the chosen metrics has a per-vertex map");
-  if (map_written) {
-    jt::Mesh out = test;
-    // The first chosen metric with a map colours the mesh; every map is stored as a property.
-    out.colors = jt::metric::distortion_colors(map_properties.front().values);
-    jt::save_ply(out, o.map_path, map_properties);
-  }
-  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-
+  const MeshOutcome r = score_files(o);
   if (o.json) {
-    nlohmann::json metrics = nlohmann::json::object();
-    for (const Scored& s : scored) metrics[s.info->name] = to_json(s);
-    nlohmann::json j{
-        {"reference", o.reference}, {"test", o.test}, {"metrics", metrics}, {"seconds", seconds}};
-    if (!refused.empty()) {
-      nlohmann::json na = nlohmann::json::object();
-      for (const auto& [name, reason] : refused) na[name] = reason;
-      j["not_applicable"] = na;
-    }
-    if (map_written) j["map"] = o.map_path;
-    std::cout << j.dump() << "\n";
+    std::cout << mesh_json(o, r).dump() << "\n";
     return 0;
   }
-  for (const Scored& s : scored) print_text(s, o.direction);
-  for (const auto& [name, reason] : refused) std::cout << name << ": not applicable: " << reason << "\n";
-  if (map_written) std::cout << "map written to " << o.map_path << "\n";
-  std::cout << "seconds: " << seconds << "\n";
+  for (const Scored& s : r.scored) print_text(s, o.direction);
+  for (const auto& [name, reason] : r.refused) std::cout << name << ": not applicable: " << reason << "\n";
+  if (r.map_written) std::cout << "map written to " << o.map_path << "\n";
+  std::cout << "seconds: " << r.seconds << "\n";
   return 0;
+}
+
+// Everything but REF and TEST, which the Python module's arrays replace.
+void add_metric_options(CLI::App& app, MetricOptions* o) {
+  app.add_option("--metric", o->metrics,
+                 "Comma-separated metric names, or all (see --list); default msdm2 for meshes, cvvdp for "
+                 "images");
+  app.add_option("--display", o->display,
+                 "Images: ColorVideoVDP display model (e.g. standard_fhd, standard_4k)")
+      ->capture_default_str();
+  app.add_flag("--list", o->list, "List the metrics, what each needs of a pair, and exit");
+  app.add_option("--shading", o->shading, "Appearance metric: flat or phong shading")
+      ->check(CLI::IsMember({"flat", "phong"}))
+      ->capture_default_str();
+  app.add_option("--lebedev", o->lebedev_points, "Appearance metric: directions of the Lebedev rule")
+      ->capture_default_str();
+  app.add_option("--samples", o->samples,
+                 "Hausdorff/MRMS: sample points per surface (0 = tied to the surface area)")
+      ->capture_default_str();
+  app.add_option("--direction", o->direction, "MSDM2 value to print first")
+      ->check(CLI::IsMember({"symmetric", "test-to-ref", "ref-to-test"}))
+      ->capture_default_str();
+  app.add_option("--map", o->map_path,
+                 "Write TEST with its per-vertex distortion maps as properties and the first as colours "
+                 "(binary PLY)");
+  app.add_flag("--json", o->json, "Print one JSON object");
 }
 
 jt::cli::RegisterCommand reg{
@@ -186,29 +254,29 @@ jt::cli::RegisterCommand reg{
       auto o = std::make_shared<MetricOptions>();
       app.add_option("REF", o->reference, "Reference mesh file, or image (.png, .jpg)");
       app.add_option("TEST", o->test, "Test (distorted) mesh file, or image");
-      app.add_option("--metric", o->metrics,
-                     "Comma-separated metric names, or all (see --list); default msdm2 for meshes, cvvdp for "
-                     "images");
-      app.add_option("--display", o->display,
-                     "Images: ColorVideoVDP display model (e.g. standard_fhd, standard_4k)")
-          ->capture_default_str();
-      app.add_flag("--list", o->list, "List the metrics, what each needs of a pair, and exit");
-      app.add_option("--shading", o->shading, "Appearance metric: flat or phong shading")
-          ->check(CLI::IsMember({"flat", "phong"}))
-          ->capture_default_str();
-      app.add_option("--lebedev", o->lebedev_points, "Appearance metric: directions of the Lebedev rule")
-          ->capture_default_str();
-      app.add_option("--samples", o->samples,
-                     "Hausdorff/MRMS: sample points per surface (0 = tied to the surface area)")
-          ->capture_default_str();
-      app.add_option("--direction", o->direction, "MSDM2 value to print first")
-          ->check(CLI::IsMember({"symmetric", "test-to-ref", "ref-to-test"}))
-          ->capture_default_str();
-      app.add_option("--map", o->map_path,
-                     "Write TEST with its per-vertex distortion maps as properties and the first as colours "
-                     "(binary PLY)");
-      app.add_flag("--json", o->json, "Print one JSON object");
+      add_metric_options(app, o.get());
       return [o]() { return run(*o); };
     }};
 
+jt::cli::RegisterJsonCommand json_reg{"metric", [](CLI::App& app) {
+                                        auto o = std::make_shared<MetricOptions>();
+                                        app.add_option("REF", o->reference, "Reference mesh file, or image");
+                                        app.add_option("TEST", o->test,
+                                                       "Test (distorted) mesh file, or image");
+                                        add_metric_options(app, o.get());
+                                        return [o]() { return metric_json(*o); };
+                                      }};
+
 }  // namespace
+
+jt::cli::MeshPairScorer jt::cli::add_metric_pair_options(CLI::App& app) {
+  auto o = std::make_shared<MetricOptions>();
+  add_metric_options(app, o.get());
+  return [o](const jt::Mesh& reference, const jt::Mesh& test, const std::string& reference_name,
+             const std::string& test_name) {
+    MetricOptions named = *o;
+    named.reference = reference_name;
+    named.test = test_name;
+    return mesh_json(named, score_pair(reference, test, named, std::chrono::steady_clock::now()));
+  };
+}

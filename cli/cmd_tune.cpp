@@ -4,6 +4,7 @@
 #include <memory>
 
 #include "cli/command_registry.h"
+#include "cli/json_commands.h"
 #include "core/file_bytes.h"
 #include "core/mesh_io.h"
 #include "tuner/asset_report.h"
@@ -17,25 +18,25 @@ namespace {
 
 struct TuneArgs {
   std::string mesh, out, report, csv;
-  jt::tuner::SearchCli search;
   bool best_effort = false, quiet = false, json = false;
-  jt::tuner::ViewingCli viewing;
-  jt::tuner::GridCli grid;
-  jt::tuner::AppearanceCli appearance;
+  jt::tuner::TuneRunCli run;
 };
 
-int run_tune(const TuneArgs& a) {
+struct TuneOutcome {
+  nlohmann::json report;
+  std::string summary;  // what `tune` prints without --json
+  bool within_budget = false;
+};
+
+// The tuning itself and the files it leaves (--out, --report, --csv), for the command and for the
+// Python module alike.
+TuneOutcome tune_and_write(const TuneArgs& a, bool show_progress) {
   using namespace jt::tuner;
   const TuneInput input = load_tune_input(a.mesh);
   const jt::LoadedMesh& loaded = input.loaded;
   if (!a.out.empty()) check_output_kind(input, a.out);
-  TuneOptions options;
-  options.grid = a.grid.options(a.viewing.model());
-  options.grid.shading = a.appearance.shading_choice();
-  options.viewing = a.viewing.spec();
-  options.search = a.search.options();
-  options.search.appearance_threshold = a.appearance.threshold;
-  options.progress = terminal_progress("tune", a.quiet);
+  TuneOptions options = a.run.options();
+  options.progress = terminal_progress("tune", a.quiet || !show_progress);
 
   const TuneRun run = tune(loaded.mesh, options, input.source(options.grid.attributes, options.grid.encode));
   if (options.progress) std::fprintf(stderr, "\n");
@@ -48,16 +49,22 @@ int run_tune(const TuneArgs& a) {
 
   if (!a.report.empty()) jt::write_file_atomically(a.report, report.dump(2) + "\n");
   if (!a.csv.empty()) jt::write_file_atomically(a.csv, candidates_csv(r.candidates));
+  return {report, tune_summary(facts, options, r) + (asset ? asset_summary(*asset) : std::string()),
+          r.within_budget};
+}
 
+int run_tune(const TuneArgs& a) {
+  const TuneOutcome outcome = tune_and_write(a, true);
   if (a.json)
-    std::cout << report.dump() << "\n";
+    std::cout << outcome.report.dump() << "\n";
   else if (!a.quiet)
-    std::cout << tune_summary(facts, options, r) << (asset ? asset_summary(*asset) : std::string());
+    std::cout << outcome.summary;
 
-  if (!r.within_budget) {
-    std::cerr << "jodtune tune: " << a.mesh << ": no candidate is within JOD -" << a.search.threshold
-              << (a.appearance.threshold ? " and appearance <= " + std::to_string(*a.appearance.threshold)
-                                         : "")
+  if (!outcome.within_budget) {
+    std::cerr << "jodtune tune: " << a.mesh << ": no candidate is within JOD -" << a.run.search.threshold
+              << (a.run.appearance.threshold
+                      ? " and appearance <= " + std::to_string(*a.run.appearance.threshold)
+                      : "")
               << " at this viewing geometry"
               << (a.best_effort ? " (best effort: reporting the best JOD found)"
                                 : " (use --best-effort to take the best one anyway)")
@@ -67,25 +74,33 @@ int run_tune(const TuneArgs& a) {
   return 0;
 }
 
-jt::cli::RegisterCommand reg{
-    "tune", "choose the cheapest Draco qp / QEM level whose predicted JOD is within budget",
-    [](CLI::App& app) {
-      auto a = std::make_shared<TuneArgs>();
-      app.add_option("mesh", a->mesh, "input mesh")->required();
-      a->search.add(app);
-      a->grid.add(app);
-      a->viewing.add(app);
-      a->appearance.add(app, "accept only appearance error <= X as well as the JOD budget");
-      app.add_flag("--best-effort", a->best_effort,
-                   "when nothing is within budget, take the best JOD and exit 0");
-      app.add_option("--out", a->out,
-                     "write the chosen candidate (.glb or .drc; a glTF input is written whole as .glb, or as "
-                     ".gltf + .bin + images)");
-      app.add_option("--report", a->report, "write the full JSON report");
-      app.add_option("--csv", a->csv, "write the scored candidates as CSV");
-      app.add_flag("--quiet", a->quiet, "no progress line, no summary");
-      app.add_flag("--json", a->json, "print the report as one JSON object on stdout");
-      return [a]() { return run_tune(*a); };
-    }};
+void add_tune_options(CLI::App& app, TuneArgs* a) {
+  app.add_option("mesh", a->mesh, "input mesh")->required();
+  a->run.add(app);
+  app.add_flag("--best-effort", a->best_effort,
+               "when nothing is within budget, take the best JOD and exit 0");
+  app.add_option("--out", a->out,
+                 "write the chosen candidate (.glb or .drc; a glTF input is written whole as .glb, or as "
+                 ".gltf + .bin + images)");
+  app.add_option("--report", a->report, "write the full JSON report");
+  app.add_option("--csv", a->csv, "write the scored candidates as CSV");
+  app.add_flag("--quiet", a->quiet, "no progress line, no summary");
+  app.add_flag("--json", a->json, "print the report as one JSON object on stdout");
+}
+
+jt::cli::RegisterCommand reg{"tune",
+                             "choose the cheapest Draco qp / QEM level whose predicted JOD is within budget",
+                             [](CLI::App& app) {
+                               auto a = std::make_shared<TuneArgs>();
+                               add_tune_options(app, a.get());
+                               return [a]() { return run_tune(*a); };
+                             }};
+
+// Not within budget is no error here: the report says so (chosen.within_budget), as tune-all's do.
+jt::cli::RegisterJsonCommand json_reg{"tune", [](CLI::App& app) {
+                                        auto a = std::make_shared<TuneArgs>();
+                                        add_tune_options(app, a.get());
+                                        return [a]() { return tune_and_write(*a, false).report; };
+                                      }};
 
 }  // namespace

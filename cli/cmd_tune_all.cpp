@@ -12,25 +12,13 @@ namespace {
 struct TuneAllArgs {
   std::string dir, out_dir;
   unsigned jobs = 1;
-  jt::tuner::SearchCli search;
-  bool quiet = false, reports_only = false, best_effort = false;
-  jt::tuner::ViewingCli viewing;
-  jt::tuner::GridCli grid;
-  jt::tuner::AppearanceCli appearance;
+  bool quiet = false;
+  jt::tuner::BatchCli batch;
 };
 
 int run_tune_all(const TuneAllArgs& a) {
   using namespace jt::tuner;
-  BatchOptions o;
-  o.tune.grid = a.grid.options(a.viewing.model());
-  o.tune.grid.shading = a.appearance.shading_choice();
-  o.tune.viewing = a.viewing.spec();
-  o.tune.search = a.search.options();
-  o.tune.search.appearance_threshold = a.appearance.threshold;
-  o.out_dir = a.out_dir;
-  o.jobs = a.jobs;
-  o.write_files = !a.reports_only;
-  o.best_effort = a.best_effort;
+  const BatchOptions o = a.batch.options(a.out_dir, a.jobs);
   std::size_t failed = 0;
   const auto entries = tune_all(a.dir, o, [&](const BatchEntry& e) {
     if (e.status == "failed") {
@@ -55,15 +43,8 @@ jt::cli::RegisterCommand reg{
       app.add_option("--out-dir", a->out_dir,
                      "where the tuned files (the input tree mirrored), reports and summary.csv go")
           ->required();
-      app.add_flag("--reports-only", a->reports_only,
-                   "write the reports and summary.csv, not the tuned files");
-      app.add_flag("--best-effort", a->best_effort,
-                   "when nothing is within budget, write the best JOD's candidate anyway");
       app.add_option("--jobs", a->jobs, "meshes tuned at once")->capture_default_str();
-      a->search.add(app);
-      a->grid.add(app);
-      a->viewing.add(app);
-      a->appearance.add(app, "accept only appearance error <= X as well as the JOD budget");
+      a->batch.add(app);
       app.add_flag("--quiet", a->quiet, "only errors");
       return [a]() { return run_tune_all(*a); };
     }};

@@ -6,13 +6,6 @@
 #include "cli/command_registry.h"
 #include "core/process_memory.h"
 
-namespace jt::cli {
-std::vector<CommandInfo>& command_registry() {
-  static std::vector<CommandInfo> commands;
-  return commands;
-}
-}  // namespace jt::cli
-
 int main(int argc, char** argv) {
   // The loaders' and metrics' large buffers are reused rather than faulted in again (FMPD reference
   // side 94 -> 49 ms CPU on igea), and first touches fault in 2 MB at a time (a one-off `jodtune

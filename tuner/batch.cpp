@@ -61,6 +61,8 @@ nlohmann::json find_baseline(const nlohmann::json& report, const std::string& na
   return nullptr;
 }
 
+}  // namespace
+
 std::string summary_csv(const std::vector<BatchEntry>& entries) {
   std::ostringstream out;
   out << "mesh,status,vertices,faces,ratio,qp,bytes,jod,within_budget,decided_by,"
@@ -91,8 +93,6 @@ std::string summary_csv(const std::vector<BatchEntry>& entries) {
   }
   return out.str();
 }
-
-}  // namespace
 
 std::vector<std::string> find_meshes(const std::string& dir, const std::string& exclude) {
   std::error_code ec;
@@ -134,8 +134,7 @@ std::string tuned_name(const std::string& dir, const std::string& mesh) {
   return rel.generic_string();
 }
 
-std::vector<BatchEntry> tune_all(const std::string& dir, const BatchOptions& options,
-                                 const std::function<void(const BatchEntry&)>& on_done) {
+std::vector<BatchEntry> plan_batch(const std::string& dir, const BatchOptions& options) {
   if (options.out_dir.empty()) throw std::runtime_error("tune-all needs an output folder");
   std::error_code ec;
   fs::create_directories(options.out_dir, ec);
@@ -154,38 +153,47 @@ std::vector<BatchEntry> tune_all(const std::string& dir, const BatchOptions& opt
     for (std::size_t k = 0; k < i && !entries[i].output.empty(); ++k)
       if (entries[k].output == entries[i].output)
         entries[i].output = entries[i].report.substr(0, entries[i].report.size() - 5) + ".glb";
+  return entries;
+}
 
+BatchEntry tune_batch_entry(BatchEntry e, const BatchOptions& options) {
+  const auto start = std::chrono::steady_clock::now();
+  if (fs::exists(e.report)) {
+    e.status = "skipped";
+  } else {
+    try {
+      const TuneInput input = load_tune_input(e.mesh);
+      TuneOptions t = options.tune;
+      t.progress = nullptr;
+      const TuneRun run = tune(input.loaded.mesh, t, input.source(t.grid.attributes, t.grid.encode));
+      if (!e.output.empty()) fs::create_directories(fs::path(e.output).parent_path());
+      // The tuned file first, the report last: a report present means the mesh is done.
+      const TuneOutput output =
+          finish_tune(input, e.mesh, t, run, e.output, run.result.within_budget || options.best_effort);
+      if (output.written_bytes == 0) e.output.clear();
+      write_file_atomically(e.report, output.report.dump(2) + "\n");
+      e.status = "tuned";
+    } catch (const std::exception& ex) {
+      // One line, like the CLI's errors; the report is not written, so a rerun retries it.
+      e.status = "failed";
+      e.error = ex.what();
+    }
+  }
+  e.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return e;
+}
+
+std::vector<BatchEntry> tune_all(const std::string& dir, const BatchOptions& options,
+                                 const std::function<void(const BatchEntry&)>& on_done) {
+  std::vector<BatchEntry> entries = plan_batch(dir, options);
   std::atomic<std::size_t> next{0};
   std::mutex done_mutex;
   auto worker = [&]() {
     for (std::size_t i = next++; i < entries.size(); i = next++) {
-      BatchEntry& e = entries[i];
-      const auto start = std::chrono::steady_clock::now();
-      if (fs::exists(e.report)) {
-        e.status = "skipped";
-      } else {
-        try {
-          const TuneInput input = load_tune_input(e.mesh);
-          TuneOptions t = options.tune;
-          t.progress = nullptr;
-          const TuneRun run = tune(input.loaded.mesh, t, input.source(t.grid.attributes, t.grid.encode));
-          if (!e.output.empty()) fs::create_directories(fs::path(e.output).parent_path());
-          // The tuned file first, the report last: a report present means the mesh is done.
-          const TuneOutput output =
-              finish_tune(input, e.mesh, t, run, e.output, run.result.within_budget || options.best_effort);
-          if (output.written_bytes == 0) e.output.clear();
-          write_file_atomically(e.report, output.report.dump(2) + "\n");
-          e.status = "tuned";
-        } catch (const std::exception& ex) {
-          // One line, like the CLI's errors; the report is not written, so a rerun retries it.
-          e.status = "failed";
-          e.error = ex.what();
-        }
-      }
-      e.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+      entries[i] = tune_batch_entry(std::move(entries[i]), options);
       if (on_done) {
         std::lock_guard<std::mutex> lock(done_mutex);
-        on_done(e);
+        on_done(entries[i]);
       }
     }
   };

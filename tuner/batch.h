@@ -39,6 +39,19 @@ std::string report_name(const std::string& dir, const std::string& mesh);
 // keeps its name (.glb or .gltf), any other mesh becomes <stem>.glb.
 std::string tuned_name(const std::string& dir, const std::string& mesh);
 
+// The entries tune_all works through, in its order, with their report and tuned-file paths (two
+// inputs that would write one tuned file keep their full names). Creates out_dir.
+std::vector<BatchEntry> plan_batch(const std::string& dir, const BatchOptions& options);
+
+// Tunes one planned entry as tune_all does: skipped when its report exists, otherwise the tuned
+// file first and the report last (each written to a temporary name and renamed), or "failed" with
+// the one-line error. Returns the entry with status, error, seconds and output (cleared when
+// nothing was written) filled in. Safe to call from other processes on disjoint entries.
+BatchEntry tune_batch_entry(BatchEntry entry, const BatchOptions& options);
+
+// summary.csv's text for these entries (one row each, in order), read from their reports.
+std::string summary_csv(const std::vector<BatchEntry>& entries);
+
 // Tunes every mesh, writes <out_dir>/<report_name> for each and <out_dir>/summary.csv (built from
 // every report present, so a resumed run's summary covers the earlier runs too). `on_done` is
 // called once per mesh as it finishes, from worker threads but never concurrently.

@@ -9,6 +9,7 @@
 #include <optional>
 #include <string>
 
+#include "tuner/batch.h"
 #include "tuner/candidate_grid.h"
 #include "tuner/search.h"
 #include "tuner/tune.h"
@@ -167,6 +168,55 @@ struct AppearanceCli {
     if (!shading.empty()) s = metric::parse_shading(shading);
     check_appearance_threshold(threshold, s);
     return s;
+  }
+};
+
+// Every option that shapes one tuning run (the grid, the viewing geometry, the search and the
+// appearance metric), registered and converted in one place so `tune`, `tune-all` and the Python
+// module accept exactly the same flags with the same checks.
+struct TuneRunCli {
+  SearchCli search;
+  GridCli grid;
+  ViewingCli viewing;
+  AppearanceCli appearance;
+
+  void add(CLI::App& app) {
+    search.add(app);
+    grid.add(app);
+    viewing.add(app);
+    appearance.add(app, "accept only appearance error <= X as well as the JOD budget");
+  }
+  TuneOptions options() const {
+    TuneOptions o;
+    o.grid = grid.options(viewing.model());
+    o.grid.shading = appearance.shading_choice();
+    o.viewing = viewing.spec();
+    o.search = search.options();
+    o.search.appearance_threshold = appearance.threshold;
+    return o;
+  }
+};
+
+// What `tune-all` does to each mesh: TuneRunCli plus --best-effort and --reports-only. The Python
+// fleet parses its options with this too, so one of its tasks is one mesh of `tune-all`.
+struct BatchCli {
+  TuneRunCli run;
+  bool reports_only = false, best_effort = false;
+
+  void add(CLI::App& app) {
+    app.add_flag("--reports-only", reports_only, "write the reports and summary.csv, not the tuned files");
+    app.add_flag("--best-effort", best_effort,
+                 "when nothing is within budget, write the best JOD's candidate anyway");
+    run.add(app);
+  }
+  BatchOptions options(const std::string& out_dir, unsigned jobs) const {
+    BatchOptions o;
+    o.tune = run.options();
+    o.out_dir = out_dir;
+    o.jobs = jobs;
+    o.write_files = !reports_only;
+    o.best_effort = best_effort;
+    return o;
   }
 };
 
