@@ -59,3 +59,20 @@ foreach(web_test shared_assets jodtune_assets)
     set_tests_properties(web_${web_test} PROPERTIES FAIL_REGULAR_EXPRESSION "node not found")
   endif()
 endforeach()
+
+# The Python module and jodtune.fleet (tests/python/test_*.py, pytest on a 2-process Dask
+# LocalCluster). tests/python has no .cpp, so the loop above makes no GoogleTest program of it.
+# Without the module, pytest or distributed the test is still there, and fails saying why.
+if(JODTUNE_BUILD_PYTHON)
+  add_test(NAME python_fleet
+    COMMAND ${Python_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/python
+    WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+  set_tests_properties(python_fleet PROPERTIES
+    TIMEOUT 600
+    ENVIRONMENT "PYTHONPATH=${PROJECT_BINARY_DIR}/python;JODTUNE_BINARY=$<TARGET_FILE:jodtune>;JODTUNE_MAKE_TEST_ASSETS=$<TARGET_FILE:make_test_assets>")
+  add_dependencies(_jodtune make_test_assets)
+else()
+  add_test(NAME python_fleet
+    COMMAND ${CMAKE_COMMAND} -E echo "python_fleet: the Python module is not built (JODTUNE_BUILD_PYTHON off or pybind11 missing)")
+  set_tests_properties(python_fleet PROPERTIES FAIL_REGULAR_EXPRESSION "not built")
+endif()

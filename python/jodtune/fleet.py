@@ -105,7 +105,7 @@ def tune_many(paths_or_dir, out_dir, client=None, retries=2, progress=False, **o
     Returns one dict per asset (mesh, report, output, status, error, seconds), in tune-all's order.
     """
     import dask
-    from distributed import Client, LocalCluster, as_completed
+    from distributed import Client, LocalCluster
 
     out_dir = os.path.abspath(out_dir)
     entries = _plan(paths_or_dir, out_dir, options)  # also checks the options, before any task
@@ -125,6 +125,8 @@ def tune_many(paths_or_dir, out_dir, client=None, retries=2, progress=False, **o
 
 
 def _run(client, entries, out_dir, retries, options, shown):
+    from distributed import as_completed
+
     results = list(entries)
     futures = {}
     for i, entry in enumerate(entries):
