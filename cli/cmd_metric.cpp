@@ -15,9 +15,9 @@
 #include <vector>
 
 #include "cli/command_registry.h"
+#include "cli/json_commands.h"
 #include "core/file_bytes.h"
 #include "core/gltf_asset.h"
-#include "cli/json_commands.h"
 #include "core/mesh_io.h"
 #include "core/mesh_writers.h"
 #include "metric/catalog.h"
@@ -180,10 +180,10 @@ RenderedOutcome score_rendered(const MetricOptions& o) {
   std::ostringstream text;
   for (const std::string& w : test.warnings) text << "warning: " << w << "\n";
   text << "cvvdp on " << cams.size() << " rendered views (display " << o.display << ", visual angle "
-            << o.visual_angle << " deg, " << ro.viewing.image_side() << " px):\n";
+       << o.visual_angle << " deg, " << ro.viewing.image_side() << " px):\n";
   for (std::size_t k = 0; k < cams.size(); ++k)
-    text << "  view " << k << " (azimuth " << cams[k].azimuth_deg << ", elevation "
-              << cams[k].elevation_deg << "): " << score.view_cvvdp[k] << " JOD\n";
+    text << "  view " << k << " (azimuth " << cams[k].azimuth_deg << ", elevation " << cams[k].elevation_deg
+         << "): " << score.view_cvvdp[k] << " JOD\n";
   text << "cvvdp (worst view " << score.worst_view << "): " << score.cvvdp_jod << " JOD\n";
   text << "rendered_jod: " << score.jod << "\n";
   text << "seconds: " << seconds << "\n";
@@ -314,7 +314,8 @@ void add_metric_options(CLI::App& app, MetricOptions* o) {
   app.add_option("--display", o->display,
                  "Images: ColorVideoVDP display model (e.g. standard_fhd, standard_4k)")
       ->capture_default_str();
-  app.add_option("--views", o->views, "Meshes/assets with --metric cvvdp: how many of the documented views (1-14)")
+  app.add_option("--views", o->views,
+                 "Meshes/assets with --metric cvvdp: how many of the documented views (1-14)")
       ->capture_default_str();
   app.add_option("--visual-angle", o->visual_angle,
                  "Meshes/assets with --metric cvvdp: degrees of visual angle the reference spans")

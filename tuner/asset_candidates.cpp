@@ -204,6 +204,28 @@ std::size_t AssetSource::uncompressed_geometry_bytes() const {
   return total;
 }
 
+std::vector<AssetSource::PrimitivePair> AssetSource::primitive_pairs(
+    std::size_t level, const codecs::EncodeOptions& options) const {
+  const std::vector<codecs::EncodedPrimitive> prims = encode_all(level, options);
+  std::vector<PrimitivePair> out(prims.size());
+  for (std::size_t i = 0; i < prims.size(); ++i) {
+    if (!asset_->primitives[i].tuned) continue;
+    std::vector<WorldPiece> ref, cand;
+    for (const MeshInstance& inst : asset_->instances)
+      if (inst.mesh == asset_->primitives[i].mesh) {
+        ref.push_back({&asset_->primitives[i].geometry, &inst.world});
+        cand.push_back({&prims[i].decoded, &inst.world});
+      }
+    if (ref.empty()) continue;
+    out[i].reference = merge_world_pieces(ref, asset_->name);
+    out[i].candidate = merge_world_pieces(cand, asset_->name);
+    CleanReport report;
+    clean_mesh(out[i].reference, asset_->name, report);
+    clean_mesh(out[i].candidate, asset_->name + " (candidate)", report);
+  }
+  return out;
+}
+
 AssetOutcome AssetSource::describe(std::size_t level, const codecs::EncodeOptions& options) const {
   const std::vector<codecs::EncodedPrimitive> prims = encode_all(level, options);
   AssetOutcome out;

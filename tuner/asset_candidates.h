@@ -33,6 +33,9 @@ struct PrimitiveOutcome {
   int qp = 0, qn = 0, qt = 0, qc = 0;  // 0 where the primitive has no such attribute (or is not tuned)
   int qg = 0;                          // generic attributes (tangents, weights, custom): 0 = lossless
   PrimitivePlan attribute_bits;        // every attribute's bits, rule and largest error
+  // The primitive scored on its own (its instances in world space) at the asset's viewing, with the
+  // geometric metrics: for the report only; the asset's JOD is the merged mesh's.
+  std::optional<double> jod, msdm2, fmpd;
   std::size_t bytes_in = 0, bytes_out = 0;
 };
 
@@ -40,6 +43,8 @@ struct AssetOutcome {
   std::size_t input_bytes = 0, output_bytes = 0, image_bytes = 0;
   std::size_t geometry_bytes_in = 0, geometry_bytes_out = 0, other_bytes = 0;
   double position_step = 0.0;  // the asset grid's world-space step at the candidate's qp
+  // The tuned primitive with the worst JOD of its own (index into primitives), when scored.
+  std::optional<std::size_t> worst_primitive;
   std::vector<PrimitiveOutcome> primitives;
 };
 
@@ -69,6 +74,12 @@ class AssetSource : public CandidateSource {
   // `simplify`; returns the bytes written.
   std::size_t write_uncompressed(std::size_t level, const std::string& path) const override;
   std::size_t uncompressed_level_bytes(std::size_t level) const override;
+  // Each tuned primitive alone, in world space over all its instances: the input's and the
+  // candidate's (empty meshes for primitives that are not tuned).
+  struct PrimitivePair {
+    Mesh reference, candidate;
+  };
+  std::vector<PrimitivePair> primitive_pairs(std::size_t level, const codecs::EncodeOptions& options) const;
   // What the candidate does to each primitive and to the file's bytes. `level` SIZE_MAX is the input.
   AssetOutcome describe(std::size_t level, const codecs::EncodeOptions& options) const;
   const GltfAsset& asset() const { return *asset_; }

@@ -40,13 +40,19 @@ nlohmann::json asset_json(const AssetOutcome& o) {
                                     : nlohmann::json(nullptr)},
                      {"attribute_bits", bits},
                      {"bytes_in", p.bytes_in},
-                     {"bytes_out", p.bytes_out}});
+                     {"bytes_out", p.bytes_out},
+                     {"jod", p.jod ? nlohmann::json(*p.jod) : nlohmann::json(nullptr)},
+                     {"msdm2", p.msdm2 ? nlohmann::json(*p.msdm2) : nlohmann::json(nullptr)},
+                     {"fmpd", p.fmpd ? nlohmann::json(*p.fmpd) : nlohmann::json(nullptr)}});
   }
   return {
       {"input_bytes", o.input_bytes},
       {"qp_meaning",
        "position bits over the asset's largest world-space bounding-box side, one grid for every primitive"},
       {"position_step", o.position_step},
+      {"jod_rule",
+       "the asset's JOD is its merged world-space mesh's; each primitive's own is for information"},
+      {"worst_primitive", o.worst_primitive ? nlohmann::json(*o.worst_primitive) : nlohmann::json(nullptr)},
       {"output_bytes", o.output_bytes},
       {"image_bytes", o.image_bytes},
       {"geometry_bytes_in", o.geometry_bytes_in},

@@ -1,11 +1,45 @@
 #include "tuner/tune_output.h"
 
 #include <algorithm>
+#include <cmath>
 
 #include "tuner/asset_report.h"
 #include "tuner/report.h"
 
 namespace jt::tuner {
+
+namespace {
+
+// Each tuned primitive of the chosen candidate scored alone with the geometric metrics, at the
+// asset's viewing, to say which primitive is worst. (With one primitive that is the asset's JOD.)
+void score_primitives(const AssetSource& source, std::size_t level, const TuneRun& run,
+                      const TuneOptions& options, AssetOutcome& asset) {
+  const MetricChoice choice =
+      options.grid.metric == MetricChoice::Cvvdp ? MetricChoice::Both : options.grid.metric;
+  const auto pairs = source.primitive_pairs(level, run.chosen_options());
+  const CandidateRecord& chosen = run.result.candidates[*run.result.chosen];
+  double worst = 0.0;
+  for (std::size_t i = 0; i < pairs.size(); ++i) {
+    if (pairs[i].reference.faces.empty() || pairs[i].candidate.faces.empty()) continue;
+    const ReferenceScorer scorer(pairs[i].reference, choice);
+    const MetricValues v = scorer.measure(pairs[i].candidate);
+    const retarget::CandidateKind kind =
+        chosen.ratio >= 1.0 ? retarget::CandidateKind::Quantization : retarget::CandidateKind::Both;
+    const Judgement j = judge(v, kind, run.result.viewing, options.grid.distance_model,
+                              options.grid.params ? options.grid.params->types : retarget::TypeTable{},
+                              options.grid.params ? &options.grid.params->table : nullptr);
+    PrimitiveOutcome& p = asset.primitives[i];
+    p.jod = j.jod;
+    if (std::isfinite(v.msdm2)) p.msdm2 = v.msdm2;
+    if (std::isfinite(v.fmpd)) p.fmpd = v.fmpd;
+    if (!asset.worst_primitive || j.jod < worst) {
+      worst = j.jod;
+      asset.worst_primitive = i;
+    }
+  }
+}
+
+}  // namespace
 
 TuneOutput finish_tune(const TuneInput& input, const std::string& input_path, const TuneOptions& options,
                        const TuneRun& run, const std::string& out, bool ship) {
@@ -13,8 +47,11 @@ TuneOutput finish_tune(const TuneInput& input, const std::string& input_path, co
   const TuneResult& r = run.result;
   o.report = tune_report(input_facts(input_path, input.loaded), options, r);
   const auto* asset_source = dynamic_cast<const AssetSource*>(&run.grid->source());
-  if (asset_source && r.chosen)
-    o.asset = asset_source->describe(r.candidate_index[*r.chosen].level, run.chosen_options());
+  if (asset_source && r.chosen) {
+    const std::size_t level = r.candidate_index[*r.chosen].level;
+    o.asset = asset_source->describe(level, run.chosen_options());
+    if (o.asset->primitives.size() > 1) score_primitives(*asset_source, level, run, options, *o.asset);
+  }
   if (!out.empty() && ship && r.chosen) {
     o.written_bytes = run.write_chosen(out);
     if (o.asset) o.asset->output_bytes = o.written_bytes;

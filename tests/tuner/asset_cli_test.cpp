@@ -258,3 +258,24 @@ TEST(AssetCli, OutputsThatCannotBeWrittenFailBeforeTheWork) {
 }
 
 }  // namespace
+
+namespace {
+
+// Several primitives: each one's own JOD is reported, and which is worst; the asset's JOD stays the
+// merged mesh's (the chosen candidate's).
+TEST(AssetCli, EachPrimitivesOwnJodIsReportedAndTheWorstNamed) {
+  jt::test::TempDir dir;
+  const json r = run_json({"tune", jt::test::two_mesh_scene(dir.path()).path.string(), "--json",
+                           "--best-effort", "--quiet", "--ratios", "1,0.5"});
+  const json& asset = r["asset"];
+  ASSERT_FALSE(asset["worst_primitive"].is_null());
+  double worst = 1.0;
+  for (const json& p : asset["primitives"]) {
+    ASSERT_TRUE(p["jod"].is_number()) << p;
+    worst = std::min(worst, p["jod"].get<double>());
+  }
+  EXPECT_EQ(asset["primitives"][asset["worst_primitive"].get<std::size_t>()]["jod"].get<double>(), worst);
+  EXPECT_LE(worst, 0.0);
+}
+
+}  // namespace

@@ -29,16 +29,17 @@ async function ownAssets() {
 }
 
 // Encodes at qp 16 and tunes `input`; returns the written files, after checking both commands.
-async function writeCopies(input, outDir) {
+// extra: more flags for both commands.
+async function writeCopies(input, outDir, extra = []) {
   const ext = path.extname(input);
   const stem = path.basename(input, ext);
   // One folder each: a .gltf output writes its .bin and images beside it.
   for (const sub of ['qp16', 'tuned']) fs.mkdirSync(path.join(outDir, sub), { recursive: true });
   const encoded = path.join(outDir, 'qp16', `${stem}${ext}`);
   const tuned = path.join(outDir, 'tuned', `${stem}${ext}`);
-  const e = await jodtune(['encode', input, '--qp', '16', '--out', encoded, '--json']);
+  const e = await jodtune(['encode', input, '--qp', '16', '--out', encoded, '--json', ...extra]);
   assert.equal(e.code, 0, `encode ${input}: ${e.stderr}`);
-  const t = await jodtune(['tune', input, '--out', tuned, '--best-effort', '--quiet', '--json']);
+  const t = await jodtune(['tune', input, '--out', tuned, '--best-effort', '--quiet', '--json', ...extra]);
   assert.equal(t.code, 0, `tune ${input}: ${t.stderr}`);
   const report = JSON.parse(t.stdout);
   const written = fs.readdirSync(path.join(outDir, 'tuned'), { recursive: true });
@@ -47,8 +48,8 @@ async function writeCopies(input, outDir) {
   return [encoded, tuned];
 }
 
-async function checkAsset(input, outDir) {
-  const copies = await writeCopies(input, outDir);
+async function checkAsset(input, outDir, extra = []) {
+  const copies = await writeCopies(input, outDir, extra);
   const v = await validate(copies);
   for (const f of v.files) assert.equal(f.errors, 0, `${f.file}: ${JSON.stringify(f.messages)}`);
   const r = await render(path.join(outDir, 'renders'), input, copies, { views: 2 });
@@ -80,7 +81,11 @@ test('the project\'s own assets come out valid and looking as they went in', asy
       assert.ok(!fs.existsSync(path.join(tmp, 'morph.glb')));
       continue;
     }
-    await checkAsset(input, path.join(tmp, 'out', name));
+    // The own assets magnify a 64x64 checker to about 8 screen pixels per texel, where the half-texel
+    // rule of --qt auto (7 bits here) moves cell edges by up to 4 pixels (3.9% of the pixels): that
+    // rule assumes at most a texel per pixel. Their texture coordinates keep 12 bits; the shared
+    // assets below run at the defaults.
+    await checkAsset(input, path.join(tmp, 'out', name), ['--qt', '12']);
   }
 });
 
