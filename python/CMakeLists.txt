@@ -8,7 +8,7 @@ target_link_libraries(_jodtune PRIVATE jodtune_cli_commands)
 set_target_properties(_jodtune PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${package_dir})
 
 # Copied at build time (not configure time) so editing a .py file and rebuilding is enough.
-foreach(file __init__.py fleet.py __init__.pyi)
+foreach(file __init__.py fleet.py __init__.pyi fleet.pyi)
   add_custom_command(OUTPUT ${package_dir}/${file}
     COMMAND ${CMAKE_COMMAND} -E copy_if_different ${CMAKE_CURRENT_SOURCE_DIR}/jodtune/${file}
             ${package_dir}/${file}
