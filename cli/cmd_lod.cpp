@@ -8,6 +8,7 @@
 #include "core/file_bytes.h"
 #include "core/mesh_io.h"
 #include "tuner/candidate_grid.h"
+#include "tuner/html_report.h"
 #include "tuner/lod_table.h"
 #include "tuner/tune_cli.h"
 #include "tuner/tune_input.h"
@@ -15,7 +16,7 @@
 namespace {
 
 struct LodArgs {
-  std::string mesh, out_dir, report;
+  std::string mesh, out_dir, report, html;
   std::string ratios = "1,0.5,0.25,0.125,0.0625,0.03125";
   std::string qp;  // empty: uncompressed levels; N; or "auto"
   std::string auto_qps = "6:16";
@@ -33,10 +34,14 @@ struct LodOutcome {
   nlohmann::json json;
 };
 
-// The table and the files it leaves (--out-dir, --report), for the command and the Python module.
+// The table and the files it leaves (--out-dir, --report, --html), for the command and the Python module.
 LodOutcome build_and_write(const LodArgs& a) {
   using namespace jt::tuner;
   if (!a.report.empty()) jt::check_output_path(a.report);
+  if (!a.html.empty()) {
+    jt::check_output_path(a.html);
+    three_dir();  // fail before the work when three.js is missing
+  }
   if (!a.out_dir.empty()) jt::check_output_dir(a.out_dir);
   const TuneInput input = load_tune_input(a.mesh);
   const jt::LoadedMesh& loaded = input.loaded;
@@ -65,6 +70,7 @@ LodOutcome build_and_write(const LodArgs& a) {
   j["input"] = {
       {"path", a.mesh}, {"vertices", loaded.mesh.num_vertices()}, {"faces", loaded.mesh.num_faces()}};
   if (!a.report.empty()) jt::write_file_atomically(a.report, j.dump(2) + "\n");
+  if (!a.html.empty()) jt::write_file_atomically(a.html, lod_html(table, j));
   return {std::move(table), o, std::move(j)};
 }
 
@@ -125,6 +131,8 @@ void add_lod_options(CLI::App& app, LodArgs* a) {
   a->viewing.add(app);
   app.add_option("--out-dir", a->out_dir, "write level_<i>.glb files and lod.json here");
   app.add_option("--report", a->report, "write the table as JSON");
+  app.add_option("--html", a->html,
+                 "write a self-contained HTML report: the levels swapped by a distance slider, the table");
   app.add_flag("--json", a->json, "print the table as one JSON object on stdout");
   app.add_flag("--quiet", a->quiet, "print nothing (errors still go to stderr)");
 }

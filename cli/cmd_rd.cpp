@@ -6,13 +6,14 @@
 #include "cli/command_registry.h"
 #include "core/file_bytes.h"
 #include "core/mesh_io.h"
+#include "tuner/html_report.h"
 #include "tuner/rd.h"
 #include "tuner/tune_cli.h"
 
 namespace {
 
 struct RdArgs {
-  std::string mesh, csv, svg;
+  std::string mesh, csv, svg, html;
   std::string y = "jod";
   double threshold = 1.0;
   bool quiet = false;
@@ -23,8 +24,9 @@ struct RdArgs {
 
 int run_rd(const RdArgs& a) {
   using namespace jt::tuner;
-  for (const std::string* path : {&a.csv, &a.svg})
+  for (const std::string* path : {&a.csv, &a.svg, &a.html})
     if (!path->empty()) jt::check_output_path(*path);
+  if (!a.html.empty()) three_dir();  // fail before the work when three.js is missing
   const jt::LoadedMesh loaded = jt::load_mesh(a.mesh);
   RdOptions o;
   o.grid = a.grid.options(a.viewing.model());
@@ -40,6 +42,7 @@ int run_rd(const RdArgs& a) {
   const std::string csv = rd_csv(rd);
   if (!a.csv.empty()) jt::write_file_atomically(a.csv, csv);
   if (!a.svg.empty()) jt::write_file_atomically(a.svg, rd_svg(rd, a.y));
+  if (!a.html.empty()) jt::write_file_atomically(a.html, rd_html(rd, a.threshold));
   // Without --csv the data goes to stdout, so `jodtune rd mesh > rd.csv` works.
   if (a.csv.empty()) std::cout << csv;
   return 0;
@@ -56,6 +59,7 @@ jt::cli::RegisterCommand reg{
       a->appearance.add(app, "appearance budget for the within_budget column");
       app.add_option("--csv", a->csv, "write the rows here (default: stdout)");
       app.add_option("--svg", a->svg, "write a plot: one curve per QEM level");
+      app.add_option("--html", a->html, "write a self-contained HTML page: chart, table, CSV download");
       app.add_option("--y", a->y, "plotted quantity: jod, jod_msdm2, jod_fmpd, msdm2, fmpd or appearance")
           ->check(CLI::IsMember({"jod", "jod_msdm2", "jod_fmpd", "msdm2", "fmpd", "appearance"}))
           ->capture_default_str();

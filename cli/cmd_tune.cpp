@@ -8,6 +8,7 @@
 #include "core/file_bytes.h"
 #include "core/mesh_io.h"
 #include "tuner/asset_report.h"
+#include "tuner/html_report.h"
 #include "tuner/report.h"
 #include "tuner/tune.h"
 #include "tuner/tune_cli.h"
@@ -17,7 +18,7 @@
 namespace {
 
 struct TuneArgs {
-  std::string mesh, out, report, csv;
+  std::string mesh, out, report, csv, html;
   bool best_effort = false, quiet = false, json = false;
   jt::tuner::TuneRunCli run;
 };
@@ -28,13 +29,14 @@ struct TuneOutcome {
   bool within_budget = false;
 };
 
-// The tuning itself and the files it leaves (--out, --report, --csv), for the command and for the
+// The tuning itself and the files it leaves (--out, --report, --csv, --html), for the command and for the
 // Python module alike.
 TuneOutcome tune_and_write(const TuneArgs& a, bool show_progress) {
   using namespace jt::tuner;
   // Every output is checked before the search, which can take seconds to minutes.
-  for (const std::string* path : {&a.out, &a.report, &a.csv})
+  for (const std::string* path : {&a.out, &a.report, &a.csv, &a.html})
     if (!path->empty()) jt::check_output_path(*path);
+  if (!a.html.empty()) three_dir();  // fail before the work when three.js is missing
   const TuneInput input = load_tune_input(a.mesh);
   const jt::LoadedMesh& loaded = input.loaded;
   if (!a.out.empty()) check_output_kind(input, a.out);
@@ -52,6 +54,7 @@ TuneOutcome tune_and_write(const TuneArgs& a, bool show_progress) {
 
   if (!a.report.empty()) jt::write_file_atomically(a.report, report.dump(2) + "\n");
   if (!a.csv.empty()) jt::write_file_atomically(a.csv, candidates_csv(r.candidates));
+  if (!a.html.empty()) jt::write_file_atomically(a.html, tune_html(input, a.mesh, run, output));
   return {report, tune_summary(facts, options, r) + (asset ? asset_summary(*asset) : std::string()),
           r.within_budget};
 }
@@ -88,6 +91,8 @@ void add_tune_options(CLI::App& app, TuneArgs* a) {
                  ".gltf + .bin + images)");
   app.add_option("--report", a->report, "write the full JSON report");
   app.add_option("--csv", a->csv, "write the scored candidates as CSV");
+  app.add_option("--html", a->html,
+                 "write a self-contained HTML report: viewers, rate-distortion chart, candidates");
   app.add_flag("--quiet", a->quiet, "no progress line, no summary");
   app.add_flag("--json", a->json, "print the report as one JSON object on stdout");
 }

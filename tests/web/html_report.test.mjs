@@ -1,0 +1,188 @@
+// The --html pages of tune, lod and rd: each must open from file:// in headless Chromium with no
+// network request, no page or console error, and signal readiness (body.dataset.ready) once every
+// viewer has drawn. The tune page draws at least two WebGL canvases, the pages draw something
+// (screenshots are not mostly background), and moving the LOD slider changes the picture.
+// Screenshots are kept in build/html-report-screenshots/.
+import test from 'node:test';
+import assert from 'node:assert/strict';
+import fs from 'node:fs';
+import os from 'node:os';
+import path from 'node:path';
+import { pathToFileURL } from 'node:url';
+import { createRequire } from 'node:module';
+import { chromiumPath, jodtune, missingWebTools, repoRoot, run, sharedAssetsDir, webTools } from './lib.mjs';
+
+const require = createRequire(path.join(webTools, 'package.json'));
+const tmp = fs.mkdtempSync(path.join(os.tmpdir(), 'jodtune-html-test-'));
+test.after(() => fs.rmSync(tmp, { recursive: true, force: true }));
+const shots = path.join(process.env.JODTUNE_BINARY ? path.dirname(process.env.JODTUNE_BINARY) : path.join(repoRoot, 'build'),
+  'html-report-screenshots');
+fs.mkdirSync(shots, { recursive: true });
+
+function requireTools() {
+  const why = missingWebTools();
+  assert.equal(why, null, why ?? '');
+}
+
+async function texturedGrid() {
+  const maker = process.env.JODTUNE_MAKE_TEST_ASSETS;
+  assert.ok(maker && fs.existsSync(maker), `make_test_assets not found (${maker}): build the tests first`);
+  const r = await run(maker, [path.join(tmp, 'own')]);
+  assert.equal(r.code, 0, r.stderr);
+  const grid = r.stdout.trim().split('\n').find((f) => f.includes('textured_grid'));
+  assert.ok(grid, `no textured grid in ${r.stdout}`);
+  return grid;
+}
+
+// Share of pixels that differ from the top-left pixel (the page background) in a PNG screenshot.
+async function coverage(page, png) {
+  return page.evaluate(async (b64) => {
+    const img = new Image();
+    img.src = `data:image/png;base64,${b64}`;
+    await img.decode();
+    const c = document.createElement('canvas');
+    c.width = img.width;
+    c.height = img.height;
+    const g = c.getContext('2d');
+    g.drawImage(img, 0, 0);
+    const d = g.getImageData(0, 0, c.width, c.height).data;
+    let n = 0;
+    for (let i = 0; i < d.length; i += 4) {
+      if (Math.abs(d[i] - d[0]) + Math.abs(d[i + 1] - d[1]) + Math.abs(d[i + 2] - d[2]) > 24) n++;
+    }
+    return n / (d.length / 4);
+  }, png.toString('base64'));
+}
+
+// Opens `file` and waits for readiness; returns {browser, page, errors, refused, canvases}.
+async function openPage(file, timeoutMs = 120000) {
+  const puppeteer = (await import(pathToFileURL(require.resolve('puppeteer-core')).href)).default;
+  const browser = await puppeteer.launch({
+    executablePath: chromiumPath,
+    headless: true,
+    args: ['--no-sandbox', '--use-angle=swiftshader', '--enable-unsafe-swiftshader', '--headless=new'],
+  });
+  const page = await browser.newPage();
+  await page.setViewport({ width: 1400, height: 1000 });
+  const errors = [];
+  const refused = [];
+  page.on('pageerror', (e) => errors.push(`pageerror: ${e.message}`));
+  page.on('console', (m) => { if (m.type() === 'error') errors.push(`console: ${m.text()}`); });
+  await page.setRequestInterception(true);
+  // file: is the page; data: and blob: are the page's own bytes (modules, textures). Nothing else.
+  page.on('request', (r) => {
+    const u = r.url();
+    if (/^(file|data|blob):/.test(u)) r.continue();
+    else {
+      refused.push(u);
+      r.abort();
+    }
+  });
+  await page.goto(pathToFileURL(file).href, { waitUntil: 'load', timeout: timeoutMs });
+  try {
+    await page.waitForFunction(() => document.body.dataset.ready === '1', { timeout: timeoutMs });
+  } catch (e) {
+    await browser.close();
+    throw new Error(`${file}: not ready within ${timeoutMs} ms; errors: ${errors.join(' | ')}`);
+  }
+  const canvases = await page.evaluate(() => [...document.querySelectorAll('canvas')]
+    .filter((c) => c.getContext('webgl2') || c.getContext('webgl')).length);
+  return { browser, page, errors, refused, canvases };
+}
+
+async function checkPage(file, name, minCanvases) {
+  const p = await openPage(file);
+  try {
+    assert.deepEqual(p.errors, [], `${name}: page errors`);
+    assert.deepEqual(p.refused, [], `${name}: network requests`);
+    assert.ok(p.canvases >= minCanvases, `${name}: ${p.canvases} WebGL canvases, want >= ${minCanvases}`);
+    const png = await p.page.screenshot({ fullPage: false });
+    fs.writeFileSync(path.join(shots, `${name}.png`), png);
+    const covered = await coverage(p.page, png);
+    assert.ok(covered > 0.05, `${name}: only ${(covered * 100).toFixed(1)}% of the screenshot is not background`);
+    return p;
+  } catch (e) {
+    await p.browser.close();
+    throw e;
+  }
+}
+
+async function tunePage(input, name) {
+  const html = path.join(tmp, `${name}.html`);
+  const r = await jodtune(['tune', input, '--html', html, '--qp', '10:12', '--ratios', '1,0.5', '--best-effort', '--quiet'],
+    { timeoutMs: 600000 });
+  assert.equal(r.code, 0, r.stderr);
+  const p = await checkPage(html, name, 2);
+  const rows = await p.page.evaluate(() => document.querySelectorAll('table tbody tr').length);
+  const points = await p.page.evaluate(() => document.querySelectorAll('svg circle').length);
+  const chosen = await p.page.evaluate(() => document.querySelectorAll('svg circle.chosen-point').length);
+  await p.browser.close();
+  assert.ok(rows >= 4, `${name}: ${rows} table rows`);
+  assert.ok(points >= 2, `${name}: ${points} chart points`);
+  assert.equal(chosen, 1, `${name}: the chosen point is marked`);
+}
+
+test('tune --html: viewers, chart and table of the textured grid', { timeout: 600000 }, async () => {
+  requireTools();
+  await tunePage(await texturedGrid(), 'tune');
+});
+
+test('lod --html: the slider swaps levels', { timeout: 600000 }, async () => {
+  requireTools();
+  const html = path.join(tmp, 'lod.html');
+  const r = await jodtune(['lod', await texturedGrid(), '--html', html, '--ratios', '1,0.5,0.25', '--quiet']);
+  assert.equal(r.code, 0, r.stderr);
+  const p = await checkPage(html, 'lod', 1);
+  try {
+    const before = await p.page.screenshot();
+    const readBefore = await p.page.$eval('#lod-readout', (e) => e.textContent);
+    await p.page.$eval('#distance', (s) => {
+      s.value = s.max;
+      s.dispatchEvent(new Event('input'));
+    });
+    await new Promise((res) => setTimeout(res, 300));
+    const after = await p.page.screenshot();
+    fs.writeFileSync(path.join(shots, 'lod_far.png'), after);
+    const readAfter = await p.page.$eval('#lod-readout', (e) => e.textContent);
+    assert.ok(!before.equals(after), 'moving the slider changes the picture');
+    assert.notEqual(readBefore, readAfter);
+    assert.match(readAfter, /level [1-9]/, `at the far end a coarser level shows: ${readAfter}`);
+    assert.deepEqual(p.errors, []);
+  } finally {
+    await p.browser.close();
+  }
+});
+
+test('rd --html: chart, table and the CSV as a data: link', { timeout: 600000 }, async () => {
+  requireTools();
+  const html = path.join(tmp, 'rd.html');
+  const csv = path.join(tmp, 'rd.csv');
+  const r = await jodtune(['rd', await texturedGrid(), '--html', html, '--csv', csv, '--qp', '10:12', '--ratios', '1,0.5', '--quiet']);
+  assert.equal(r.code, 0, r.stderr);
+  const p = await checkPage(html, 'rd', 0);
+  try {
+    const href = await p.page.$eval('#csv', (a) => a.href);
+    assert.match(href, /^data:text\/csv;base64,/);
+    assert.equal(Buffer.from(href.split(',')[1], 'base64').toString(), fs.readFileSync(csv, 'utf8'));
+    const rows = await p.page.evaluate(() => document.querySelectorAll('table tbody tr').length);
+    assert.equal(rows, fs.readFileSync(csv, 'utf8').trim().split('\n').length - 1);
+  } finally {
+    await p.browser.close();
+  }
+});
+
+test('tune --html on ../shared/assets/Duck.glb', { timeout: 900000 }, async (t) => {
+  const duck = path.join(sharedAssetsDir, 'Duck.glb');
+  if (!fs.existsSync(duck)) {
+    t.skip(`${duck} not present`);
+    return;
+  }
+  requireTools();
+  await tunePage(duck, 'tune_duck');
+});
+
+test('--html is checked before the work', async () => {
+  const r = await jodtune(['tune', path.join(tmp, 'missing.obj'), '--html', path.join(tmp, 'no', 'such', 'dir', 'x.html')]);
+  assert.notEqual(r.code, 0);
+  assert.match(r.stderr, /x\.html/);
+});
