@@ -88,6 +88,8 @@ class Views {
     const c = this.box.getCenter(new THREE.Vector3());
     const r = Math.max(this.box.getSize(new THREE.Vector3()).length() / 2, 1e-6);
     this.radius = r;
+    const size = this.box.getSize(new THREE.Vector3());
+    this.me = Math.max(size.x, size.y, size.z) / 2;
     this.target.copy(c);
     this.camera.near = r / 100;
     this.camera.far = r * 1000;
@@ -115,10 +117,38 @@ async function sideBySide(parent, models) {
   const views = viewerBlock(parent, models, models.length > 2 ? 340 : 420);
   pending += models.length;
   const scenes = await Promise.all(models.map((m) => parseGlb(m.glb)));
-  scenes.forEach((s, i) => { const it = views.add(models[i].label); it.scene.add(s); views.frame(s); });
+  const heats = await Promise.all(models.map((m) => (m.heat ? parseGlb(m.heat.glb) : null)));
+  scenes.forEach((s, i) => {
+    const it = views.add(models[i].label);
+    it.scene.add(s);
+    views.frame(s);
+    if (heats[i]) heatToggle(parent, views, s, heats[i], models[i]);
+  });
   views.reset();
   requestAnimationFrame(() => { for (let i = 0; i < models.length; i++) firstFrame(); });
   return views;
+}
+
+// A button showing the candidate coloured by its local map instead of its materials, and a legend.
+function heatToggle(parent, views, shaded, heat, model) {
+  heat.visible = false;
+  shaded.parent.add(heat);
+  const box = el('div', { class: 'readout' });
+  const b = el('button', { id: 'heat-toggle' }, `colour the chosen candidate by local ${model.heat.metric}`);
+  const legend = el('span', { style: 'display:none;margin-left:8px' });
+  legend.appendChild(el('span', {}, '0 '));
+  legend.appendChild(el('span', { style: 'display:inline-block;width:160px;height:12px;vertical-align:middle;background:linear-gradient(to right,#0000ff,#00ffff,#00ff00,#ffff00,#ff0000)' }));
+  legend.appendChild(el('span', {}, ` ${fmt(model.heat.max, 3)} (local ${model.heat.metric}; grey: no value)`));
+  b.onclick = () => {
+    heat.visible = !heat.visible;
+    shaded.visible = !heat.visible;
+    legend.style.display = heat.visible ? 'inline' : 'none';
+    b.textContent = heat.visible ? 'show materials and textures' : `colour the chosen candidate by local ${model.heat.metric}`;
+    views.render();
+  };
+  box.appendChild(b);
+  box.appendChild(legend);
+  parent.insertBefore(box, views.parent);
 }
 
 function sortableTable(parent, columns, rows, isChosen) {
@@ -209,6 +239,38 @@ function rdChart(parent, points, threshold, isChosen) {
   parent.appendChild(readout);
 }
 
+// The viewer's eye, the display's vertical extent and the object's, as angles at the eye, to scale.
+function viewingDrawing(parent, v) {
+  const NS = 'http://www.w3.org/2000/svg';
+  const W = 420, H = 200, ex = 20, ey = H / 2, reach = 380;
+  const svg = document.createElementNS(NS, 'svg');
+  svg.setAttribute('width', W);
+  svg.setAttribute('height', H);
+  const wedge = (deg, fill, label, dy) => {
+    const h = Math.tan(THREE.MathUtils.degToRad(deg / 2)) * reach;
+    const p = document.createElementNS(NS, 'polygon');
+    p.setAttribute('points', `${ex},${ey} ${ex + reach},${ey - h} ${ex + reach},${ey + h}`);
+    p.setAttribute('fill', fill);
+    svg.appendChild(p);
+    const t = document.createElementNS(NS, 'text');
+    t.setAttribute('x', ex + 40);
+    t.setAttribute('y', ey + dy);
+    t.textContent = label;
+    svg.appendChild(t);
+  };
+  const disp = v.display_fov_deg || 0;
+  const obj = v.visual_angle_deg || 0;
+  if (disp > 0 && disp < 170) wedge(disp, '#dde6f0', `display: ${disp.toPrecision(3)} deg`, -Math.min(80, Math.tan(THREE.MathUtils.degToRad(disp / 2)) * 40 + 12));
+  if (obj > 0 && obj < 170) wedge(obj, '#f5a623', `object: ${obj.toPrecision(3)} deg (screen fraction ${fmt(v.screen_fraction, 3)})`, 24 + Math.tan(THREE.MathUtils.degToRad(obj / 2)) * 40);
+  const eye = document.createElementNS(NS, 'circle');
+  eye.setAttribute('cx', ex);
+  eye.setAttribute('cy', ey);
+  eye.setAttribute('r', 5);
+  svg.appendChild(eye);
+  parent.appendChild(svg);
+  parent.appendChild(el('div', { class: 'readout' }, `camera distance ${fmt(v.distance)} scene units, camera fov ${fmt(v.fov_deg, 3)} deg`));
+}
+
 const candidateColumns = [
   ['ratio', 'ratio'], ['qp', 'qp'], ['faces', 'faces'], ['vertices', 'vertices'], ['bytes', 'bytes'],
   ['bpv', 'bits/vertex'], ['msdm2', 'MSDM2'], ['fmpd', 'FMPD'], ['jod_msdm2', 'JOD (MSDM2)'],
@@ -225,11 +287,27 @@ async function tunePage() {
   sum.appendChild(el('p', {}, r.chosen
     ? `Chosen: ratio ${ch.ratio}, qp ${ch.qp}, ${bytes(ch.bytes)}, predicted JOD ${fmt(ch.jod)} (budget -${r.threshold}; ${r.within_budget ? 'within budget' : 'NOT within budget: best effort'}).`
     : 'No candidate was chosen.'));
-  const files = section('Whole-file bytes');
-  sortableTable(files, [['what', 'file'], ['bytes', 'bytes', (v) => bytes(v)]], D.files.rows);
-  await sideBySide(section('Original and candidates (linked cameras: drag to orbit, wheel to zoom)'), D.models);
+  const viewers = sideBySide(section('Original and candidates (linked cameras: drag to orbit, wheel to zoom)'), D.models);
+  const v = r.viewing || {};
+  if (v.distance > 0 && v.fov_deg > 0) {
+    const cond = section('Viewing condition (drawn to scale)');
+    viewingDrawing(cond, v);
+    const b = el('button', { id: 'view-as-user' }, 'view as the user will');
+    b.onclick = async () => {
+      const views = await viewers;
+      const dir = views.camera.position.clone().sub(views.target).normalize();
+      views.camera.fov = v.fov_deg;
+      views.camera.position.copy(views.target).addScaledVector(dir, v.distance);
+      views.camera.updateProjectionMatrix();
+      for (const it of views.items) it.controls.update();
+      views.render();
+    };
+    cond.appendChild(b);
+  }
+  sortableTable(section('Whole-file bytes'), [['what', 'file'], ['bytes', 'bytes', (v) => bytes(v)]], D.files.rows);
   rdChart(section('Rate–distortion'), rows.map((c) => ({ x: c.bpv, y: c.jod, ratio: c.ratio, qp: c.qp, bytes: c.bytes, row: c })), r.threshold, isChosen);
   sortableTable(section('Every candidate (click a heading to sort)'), candidateColumns, rows, isChosen);
+  await viewers;
 }
 
 async function lodPage() {
@@ -238,6 +316,7 @@ async function lodPage() {
   const top = section('Levels (drag to orbit; the slider moves the camera and swaps levels)');
   const views = new Views(el('div', { class: 'viewers' }), 480);
   top.appendChild(views.parent);
+  if (t.viewing && t.viewing.fov_deg) views.camera.fov = t.viewing.fov_deg;
   const item = views.add('LOD');
   pending += 1;
   const scenes = await Promise.all(D.models.map((m) => parseGlb(m.glb)));
@@ -258,7 +337,7 @@ async function lodPage() {
     const l = levels[level];
     const half = Math.tan(THREE.MathUtils.degToRad(views.camera.fov / 2)) * d;
     item.label.textContent = `LOD ${level}: ${D.models[level].label}`;
-    readout.textContent = `distance ${d.toPrecision(4)} | level ${level} (ratio ${l.ratio}, ${l.faces} faces, ${bytes(l.bytes)}) | predicted JOD at its swap ${fmt(l.jod_at_swap)} | screen fraction now ${(views.radius / half).toPrecision(3)} (at swap ${fmt(l.screen_fraction)})`;
+    readout.textContent = `distance ${d.toPrecision(4)} | level ${level} (ratio ${l.ratio}, ${l.faces} faces, ${bytes(l.bytes)}) | predicted JOD at its swap ${fmt(l.jod_at_swap)} | screen fraction now ${(views.me / half).toPrecision(3)} (at swap ${fmt(l.screen_fraction)})`;
   };
   slider.oninput = update;
   top.appendChild(el('div', {}, 'camera distance '));

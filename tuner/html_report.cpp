@@ -2,6 +2,7 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -10,6 +11,8 @@
 #include "core/file_bytes.h"
 #include "core/gltf_writer.h"
 #include "core/mesh_writers.h"
+#include "metric/distortion_colormap.h"
+#include "metric/fmpd.h"
 #include "tuner/asset_candidates.h"
 #include "tuner/html_page_script.h"
 #include "tuner/report.h"
@@ -23,8 +26,12 @@ namespace jt::tuner {
 namespace {
 
 struct HtmlModel {
+  HtmlModel(std::string l, std::vector<std::uint8_t> g) : label(std::move(l)), glb(std::move(g)) {}
   std::string label;
   std::vector<std::uint8_t> glb;
+  // The same candidate coloured by a per-vertex map (empty: none), and the map's largest value.
+  std::vector<std::uint8_t> heat_glb;
+  double heat_max = 0.0;
 };
 
 std::string base64(const std::string& in) {
@@ -127,7 +134,12 @@ std::string page(const std::string& raw_title, const nlohmann::json& data) {
 
 nlohmann::json models_json(const std::vector<HtmlModel>& models) {
   nlohmann::json out = nlohmann::json::array();
-  for (const HtmlModel& m : models) out.push_back({{"label", m.label}, {"glb", base64(m.glb)}});
+  for (const HtmlModel& m : models) {
+    nlohmann::json j = {{"label", m.label}, {"glb", base64(m.glb)}};
+    if (!m.heat_glb.empty())
+      j["heat"] = {{"glb", base64(m.heat_glb)}, {"max", m.heat_max}, {"metric", "FMPD"}};
+    out.push_back(j);
+  }
   return out;
 }
 
@@ -208,7 +220,17 @@ std::string tune_html(const TuneInput& input, const std::string& input_path, con
     char label[128];
     std::snprintf(label, sizeof label, "chosen: ratio %g, qp %d, %zu B, JOD %.3f", c.ratio, c.qp, c.bytes,
                   c.judgement.jod);
-    models.push_back({label, decoded_glb(source, source.encode(r.candidate_index[*r.chosen].level, chosen))});
+    const codecs::Encoded encoded = source.encode(r.candidate_index[*r.chosen].level, chosen);
+    HtmlModel model{label, decoded_glb(source, encoded)};
+    // FMPD's local map on the decoded candidate, for the page's heat-map toggle.
+    const metric::FmpdResult f = metric::fmpd(input.loaded.mesh, encoded.decoded, true);
+    if (f.test_map.size() == encoded.decoded.num_vertices()) {
+      Mesh heat = encoded.decoded;
+      heat.colors = metric::distortion_colors(f.test_map);
+      model.heat_glb = uncompressed_glb_bytes(heat);
+      model.heat_max = *std::max_element(f.test_map.begin(), f.test_map.end());
+    }
+    models.push_back(std::move(model));
     rows.push_back({{"what", output.written_bytes ? "output file (as written)"
                                                   : "output file (chosen, as it would be written)"},
                     {"bytes", output.written_bytes ? output.written_bytes : c.bytes}});
