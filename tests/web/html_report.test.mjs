@@ -116,7 +116,17 @@ async function tunePage(input, name) {
   const rows = await p.page.evaluate(() => document.querySelectorAll('table tbody tr').length);
   const points = await p.page.evaluate(() => document.querySelectorAll('svg circle').length);
   const chosen = await p.page.evaluate(() => document.querySelectorAll('svg circle.chosen-point').length);
+  const toggle = await p.page.$('#heat-toggle');
+  assert.ok(toggle, `${name}: a heat-map toggle`);
+  const before = await p.page.screenshot();
+  await toggle.click();
+  await new Promise((res) => setTimeout(res, 300));
+  const after = await p.page.screenshot();
+  fs.writeFileSync(path.join(shots, `${name}_heat.png`), after);
+  const errors = p.errors.slice();
   await p.browser.close();
+  assert.ok(!before.equals(after), `${name}: the heat-map toggle changes the picture`);
+  assert.deepEqual(errors, [], `${name}: page errors after the toggle`);
   assert.ok(rows >= 4, `${name}: ${rows} table rows`);
   assert.ok(points >= 2, `${name}: ${points} chart points`);
   assert.equal(chosen, 1, `${name}: the chosen point is marked`);
