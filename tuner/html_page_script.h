@@ -60,7 +60,7 @@ class Views {
     this.parent = parent;
   }
   add(label) {
-    const div = el('div', { class: 'viewer' });
+    const div = el('div', { class: 'viewer', style: `width:${this.size}px` });
     const lab = el('div', { class: 'label' }, label);
     div.appendChild(lab);
     const renderer = new THREE.WebGLRenderer({ antialias: true, preserveDrawingBuffer: true });
@@ -114,7 +114,7 @@ function viewerBlock(parent, models, size) {
 }
 
 async function sideBySide(parent, models) {
-  const views = viewerBlock(parent, models, models.length > 2 ? 340 : 420);
+  const views = viewerBlock(parent, models, models.length > 2 ? 320 : 420);
   pending += models.length;
   const scenes = await Promise.all(models.map((m) => parseGlb(m.glb)));
   const heats = await Promise.all(models.map((m) => (m.heat ? parseGlb(m.heat.glb) : null)));
@@ -208,7 +208,7 @@ function rdChart(parent, points, threshold, isChosen) {
   const y0 = Math.min(...ys), y1 = Math.max(...ys, 0);
   const sx = (x) => L + (x - x0) / (x1 - x0 || 1) * (W - L - R);
   const sy = (y) => T + (y1 - y) / (y1 - y0 || 1) * (H - T - B);
-  mk('rect', { x: L, y: T, width: W - L - R, height: H - T - B, fill: '#fff', stroke: '#888' });
+  mk('rect', { x: L, y: T, width: W - L - R, height: H - T - B, fill: '#e8eef6', stroke: '#888' });
   for (let k = 0; k <= 4; k++) {
     const xv = x0 + (x1 - x0) * k / 4, yv = y0 + (y1 - y0) * k / 4;
     mk('text', { x: sx(xv), y: H - B + 14, 'text-anchor': 'middle' }, xv.toPrecision(3));
@@ -330,7 +330,8 @@ async function lodPage() {
   const update = () => {
     const d = Number(slider.value);
     let level = 0;
-    levels.forEach((l, i) => { if (i > 0 && l.swap_distance > 0 && d >= l.swap_distance) level = i; });
+    // A level may replace the previous one from its swap distance on (0: at any distance).
+    levels.forEach((l, i) => { if (i > 0 && d >= l.swap_distance) level = i; });
     scenes.forEach((s, i) => { s.visible = i === level; });
     views.camera.position.copy(views.target).addScaledVector(dir, d);
     views.render();

@@ -24,14 +24,41 @@ function requireTools() {
   assert.equal(why, null, why ?? '');
 }
 
+let gridPath = null;
 async function texturedGrid() {
+  if (gridPath) return gridPath;
   const maker = process.env.JODTUNE_MAKE_TEST_ASSETS;
   assert.ok(maker && fs.existsSync(maker), `make_test_assets not found (${maker}): build the tests first`);
   const r = await run(maker, [path.join(tmp, 'own')]);
   assert.equal(r.code, 0, r.stderr);
   const grid = r.stdout.trim().split('\n').find((f) => f.includes('textured_grid'));
   assert.ok(grid, `no textured grid in ${r.stdout}`);
+  gridPath = grid;
   return grid;
+}
+
+// A bumpy sphere as OBJ (a bare mesh, not flat, so its QEM levels need growing swap distances).
+function bumpySphere() {
+  const file = path.join(tmp, 'bumpy_sphere.obj');
+  const rows = 40, cols = 80;
+  const lines = [];
+  for (let i = 0; i <= rows; i++) {
+    const t = Math.PI * i / rows;
+    for (let j = 0; j < cols; j++) {
+      const f = 2 * Math.PI * j / cols;
+      const r = 1 + 0.08 * Math.sin(6 * t) * Math.sin(5 * f);
+      lines.push(`v ${r * Math.sin(t) * Math.cos(f)} ${r * Math.cos(t)} ${r * Math.sin(t) * Math.sin(f)}`);
+    }
+  }
+  const id = (i, j) => i * cols + (j % cols) + 1;
+  for (let i = 0; i < rows; i++) {
+    for (let j = 0; j < cols; j++) {
+      if (i > 0) lines.push(`f ${id(i, j)} ${id(i + 1, j)} ${id(i, j + 1)}`);
+      if (i < rows - 1) lines.push(`f ${id(i, j + 1)} ${id(i + 1, j)} ${id(i + 1, j + 1)}`);
+    }
+  }
+  fs.writeFileSync(file, lines.join('\n') + '\n');
+  return file;
 }
 
 // Share of pixels that differ from the top-left pixel (the page background) in a PNG screenshot.
@@ -140,7 +167,7 @@ test('tune --html: viewers, chart and table of the textured grid', { timeout: 60
 test('lod --html: the slider swaps levels', { timeout: 600000 }, async () => {
   requireTools();
   const html = path.join(tmp, 'lod.html');
-  const r = await jodtune(['lod', await texturedGrid(), '--html', html, '--ratios', '1,0.5,0.25', '--quiet']);
+  const r = await jodtune(['lod', bumpySphere(), '--html', html, '--ratios', '1,0.25,0.0625', '--quiet']);
   assert.equal(r.code, 0, r.stderr);
   const p = await checkPage(html, 'lod', 1);
   try {
