@@ -24,16 +24,20 @@ function requireTools() {
   assert.equal(why, null, why ?? '');
 }
 
-let gridPath = null;
-async function texturedGrid() {
-  if (gridPath) return gridPath;
+let ownPaths = null;
+async function ownAssets() {
+  if (ownPaths) return ownPaths;
   const maker = process.env.JODTUNE_MAKE_TEST_ASSETS;
   assert.ok(maker && fs.existsSync(maker), `make_test_assets not found (${maker}): build the tests first`);
   const r = await run(maker, [path.join(tmp, 'own')]);
   assert.equal(r.code, 0, r.stderr);
-  const grid = r.stdout.trim().split('\n').find((f) => f.includes('textured_grid'));
-  assert.ok(grid, `no textured grid in ${r.stdout}`);
-  gridPath = grid;
+  ownPaths = r.stdout.trim().split('\n');
+  return ownPaths;
+}
+
+async function texturedGrid() {
+  const grid = (await ownAssets()).find((f) => f.includes('textured_grid'));
+  assert.ok(grid, 'make_test_assets wrote no textured grid');
   return grid;
 }
 
@@ -216,6 +220,40 @@ test('tune --html on ../shared/assets/Duck.glb', { timeout: 900000 }, async (t) 
   }
   requireTools();
   await tunePage(duck, 'tune_duck');
+});
+
+test('tune --html on every own asset tune accepts', { timeout: 900000 }, async () => {
+  requireTools();
+  let pages = 0;
+  for (const input of await ownAssets()) {
+    const name = `own_${path.basename(input).replace(/\W/g, '_')}`;
+    const html = path.join(tmp, `${name}.html`);
+    const r = await jodtune(['tune', input, '--html', html, '--qp', '10:12', '--ratios', '1,0.5', '--best-effort', '--quiet']);
+    if (r.code !== 0) {
+      assert.doesNotMatch(r.stderr, /--html|three\.js/, `${input}: ${r.stderr}`);
+      continue;
+    }
+    const p = await checkPage(html, name, 2);
+    await p.browser.close();
+    pages++;
+  }
+  assert.ok(pages >= 4, `only ${pages} own assets made a page`);
+});
+
+test('a missing three.js fails before the work, naming what is missing', async () => {
+  const html = path.join(tmp, 'nothree.html');
+  const input = await texturedGrid();
+  // The child inherits the environment when it is spawned (the tests of this file run one by one).
+  process.env.JODTUNE_THREE_DIR = path.join(tmp, 'no-three');
+  let r;
+  try {
+    r = await jodtune(['tune', input, '--html', html]);
+  } finally {
+    delete process.env.JODTUNE_THREE_DIR;
+  }
+  assert.notEqual(r.code, 0);
+  assert.match(r.stderr, /three\.js not found .*no-three/);
+  assert.equal(fs.existsSync(html), false);
 });
 
 test('--html is checked before the work', async () => {
