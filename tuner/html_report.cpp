@@ -16,6 +16,7 @@
 #include "tuner/asset_candidates.h"
 #include "tuner/html_page_script.h"
 #include "tuner/report.h"
+#include "tuner/svg_plot.h"
 
 #ifndef JODTUNE_SOURCE_DIR
 #define JODTUNE_SOURCE_DIR "."
@@ -91,28 +92,7 @@ std::string script_json(const nlohmann::json& j) {
   return s;
 }
 
-std::string escape_html(const std::string& s) {
-  std::string out;
-  for (const char ch : s) {
-    switch (ch) {
-      case '&':
-        out += "&amp;";
-        break;
-      case '<':
-        out += "&lt;";
-        break;
-      case '>':
-        out += "&gt;";
-        break;
-      case '"':
-        out += "&quot;";
-        break;
-      default:
-        out += ch;
-    }
-  }
-  return out;
-}
+std::string escape_html(const std::string& s) { return escape_xml(s); }
 
 std::string page(const std::string& raw_title, const nlohmann::json& data) {
   const std::string title = escape_html(raw_title);

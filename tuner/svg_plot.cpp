@@ -9,8 +9,6 @@
 
 namespace jt::tuner {
 
-namespace {
-
 std::string escape_xml(const std::string& s) {
   std::string out;
   for (char c : s) {
@@ -33,6 +31,8 @@ std::string escape_xml(const std::string& s) {
   }
   return out;
 }
+
+namespace {
 
 std::string fmt(double v) {
   char buf[32];

@@ -19,6 +19,9 @@ struct PlotOptions {
   int width = 720, height = 480;
 };
 
+// Text with &, <, > and " escaped, for XML and HTML alike.
+std::string escape_xml(const std::string& s);
+
 // Throws std::runtime_error when there is no finite point to draw.
 std::string render_svg_plot(const std::vector<PlotSeries>& series, const PlotOptions& options);
 
