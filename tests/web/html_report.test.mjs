@@ -147,6 +147,20 @@ async function tunePage(input, name) {
   const rows = await p.page.evaluate(() => document.querySelectorAll('table tbody tr').length);
   const points = await p.page.evaluate(() => document.querySelectorAll('svg circle').length);
   const chosen = await p.page.evaluate(() => document.querySelectorAll('svg circle.chosen-point').length);
+  // Linked cameras: dragging in the first viewer turns the second.
+  const second = () => p.page.evaluate(() => document.querySelectorAll('canvas')[1].toDataURL());
+  const secondBefore = await second();
+  const box = await (await p.page.$('canvas')).boundingBox();
+  await p.page.mouse.move(box.x + box.width / 2, box.y + box.height / 2);
+  await p.page.mouse.down();
+  await p.page.mouse.move(box.x + box.width / 2 + 120, box.y + box.height / 2 + 40, { steps: 8 });
+  await p.page.mouse.up();
+  assert.notEqual(await second(), secondBefore, `${name}: a drag in one viewer moves the other`);
+  await p.page.click('button');  // reset view
+  // Hovering a chart point names it.
+  await p.page.hover('svg circle.chosen-point');
+  const readouts = await p.page.$$eval('.readout', (es) => es.map((e) => e.textContent).join(' | '));
+  assert.match(readouts, /ratio [\d.]+, qp \d+, [\d,]+ B, JOD .*\(chosen\)/, `${name}: hover readout`);
   const toggle = await p.page.$('#heat-toggle');
   assert.ok(toggle, `${name}: a heat-map toggle`);
   const before = await p.page.screenshot();
