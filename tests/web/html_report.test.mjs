@@ -19,6 +19,9 @@ const shots = path.join(process.env.JODTUNE_BINARY ? path.dirname(process.env.JO
   'html-report-screenshots');
 fs.mkdirSync(shots, { recursive: true });
 
+// Pages whose screenshot the README shows (half size).
+const readmeNames = /^(tune|lod|rd)_(duck|spot)$/;
+
 function requireTools() {
   const why = missingWebTools();
   assert.equal(why, null, why ?? '');
@@ -129,6 +132,11 @@ async function checkPage(file, name, minCanvases) {
     assert.ok(p.canvases >= minCanvases, `${name}: ${p.canvases} WebGL canvases, want >= ${minCanvases}`);
     const png = await p.page.screenshot({ fullPage: false });
     fs.writeFileSync(path.join(shots, `${name}.png`), png);
+    if (readmeNames.test(name)) {
+      const vp = p.page.viewport();
+      const small = await p.page.screenshot({ clip: { x: 0, y: 0, width: vp.width, height: vp.height, scale: 0.5 } });
+      fs.writeFileSync(path.join(shots, `readme_${name}.png`), small);
+    }
     const covered = await coverage(p.page, png);
     assert.ok(covered > 0.05, `${name}: only ${(covered * 100).toFixed(1)}% of the screenshot is not background`);
     return p;
@@ -182,12 +190,12 @@ test('tune --html: viewers, chart and table of the textured grid', { timeout: 60
   await tunePage(await texturedGrid(), 'tune');
 });
 
-test('lod --html: the slider swaps levels', { timeout: 600000 }, async () => {
-  requireTools();
-  const html = path.join(tmp, 'lod.html');
-  const r = await jodtune(['lod', bumpySphere(), '--html', html, '--ratios', '1,0.25,0.0625', '--quiet']);
+async function lodPage(input, name, extra = []) {
+  const html = path.join(tmp, `${name}.html`);
+  const r = await jodtune(['lod', input, '--html', html, '--ratios', '1,0.25,0.0625', '--quiet', ...extra],
+    { timeoutMs: 600000 });
   assert.equal(r.code, 0, r.stderr);
-  const p = await checkPage(html, 'lod', 1);
+  const p = await checkPage(html, name, 1);
   try {
     const before = await p.page.screenshot();
     const readBefore = await p.page.$eval('#lod-readout', (e) => e.textContent);
@@ -197,24 +205,29 @@ test('lod --html: the slider swaps levels', { timeout: 600000 }, async () => {
     });
     await new Promise((res) => setTimeout(res, 300));
     const after = await p.page.screenshot();
-    fs.writeFileSync(path.join(shots, 'lod_far.png'), after);
+    fs.writeFileSync(path.join(shots, `${name}_far.png`), after);
     const readAfter = await p.page.$eval('#lod-readout', (e) => e.textContent);
-    assert.ok(!before.equals(after), 'moving the slider changes the picture');
+    assert.ok(!before.equals(after), `${name}: moving the slider changes the picture`);
     assert.notEqual(readBefore, readAfter);
-    assert.match(readAfter, /level [1-9]/, `at the far end a coarser level shows: ${readAfter}`);
+    assert.match(readAfter, /level [1-9]/, `${name}: at the far end a coarser level shows: ${readAfter}`);
     assert.deepEqual(p.errors, []);
   } finally {
     await p.browser.close();
   }
+}
+
+test('lod --html: the slider swaps levels', { timeout: 600000 }, async () => {
+  requireTools();
+  await lodPage(bumpySphere(), 'lod');
 });
 
-test('rd --html: chart, table and the CSV as a data: link', { timeout: 600000 }, async () => {
-  requireTools();
-  const html = path.join(tmp, 'rd.html');
-  const csv = path.join(tmp, 'rd.csv');
-  const r = await jodtune(['rd', await texturedGrid(), '--html', html, '--csv', csv, '--qp', '10:12', '--ratios', '1,0.5', '--quiet']);
+async function rdPage(input, name) {
+  const html = path.join(tmp, `${name}.html`);
+  const csv = path.join(tmp, `${name}.csv`);
+  const r = await jodtune(['rd', input, '--html', html, '--csv', csv, '--qp', '10:12', '--ratios', '1,0.5', '--quiet'],
+    { timeoutMs: 600000 });
   assert.equal(r.code, 0, r.stderr);
-  const p = await checkPage(html, 'rd', 0);
+  const p = await checkPage(html, name, 0);
   try {
     const href = await p.page.$eval('#csv', (a) => a.href);
     assert.match(href, /^data:text\/csv;base64,/);
@@ -224,17 +237,32 @@ test('rd --html: chart, table and the CSV as a data: link', { timeout: 600000 },
   } finally {
     await p.browser.close();
   }
+}
+
+test('rd --html: chart, table and the CSV as a data: link', { timeout: 600000 }, async () => {
+  requireTools();
+  await rdPage(await texturedGrid(), 'rd');
 });
 
-test('tune --html on ../shared/assets/Duck.glb', { timeout: 900000 }, async (t) => {
-  const duck = path.join(sharedAssetsDir, 'Duck.glb');
-  if (!fs.existsSync(duck)) {
-    t.skip(`${duck} not present`);
-    return;
+// The done-when inputs: a textured shared asset and a shared OBJ mesh, each through all three pages.
+// Their first screenshots are also kept at half size as readme_<page>_<input>.png: the README's
+// pictures (docs/screenshots/) are copies of these.
+const sharedInputs = [
+  ['duck', path.join(sharedAssetsDir, 'Duck.glb')],
+  ['spot', path.join(sharedAssetsDir, '..', 'meshes', 'spot.obj')],
+];
+for (const [label, input] of sharedInputs) {
+  for (const [page, run] of [['tune', tunePage], ['lod', lodPage], ['rd', rdPage]]) {
+    test(`${page} --html on ../shared ${path.basename(input)}`, { timeout: 900000 }, async (t) => {
+      if (!fs.existsSync(input)) {
+        t.skip(`${input} not present`);
+        return;
+      }
+      requireTools();
+      await run(input, `${page}_${label}`);
+    });
   }
-  requireTools();
-  await tunePage(duck, 'tune_duck');
-});
+}
 
 test('tune --html on every own asset tune accepts', { timeout: 900000 }, async () => {
   requireTools();
