@@ -21,11 +21,12 @@ struct LodArgs {
   std::string qp;  // empty: uncompressed levels; N; or "auto"
   std::string auto_qps = "6:16";
   std::string criterion = "cumulative";
-  std::string metric = "both";
+  std::string metric = jt::tuner::to_string(jt::tuner::kDefaultMetric);
   double threshold = 0.7;
   bool json = false, quiet = false;
   jt::tuner::ViewingCli viewing;
   jt::tuner::AppearanceCli appearance;
+  jt::tuner::RenderViewsCli rendered;
 };
 
 struct LodOutcome {
@@ -57,8 +58,7 @@ LodOutcome build_and_write(const LodArgs& a) {
   }
   o.criterion = parse_swap_criterion(a.criterion);
   o.metric = parse_metric_choice(a.metric);
-  if (o.metric == MetricChoice::Cvvdp)
-    throw std::runtime_error("--metric cvvdp: lod has no rendered JOD (use msdm2, fmpd or both)");
+  o.rendered = a.rendered.options();
   o.shading = a.appearance.shading_choice();
   o.appearance_threshold = a.appearance.threshold;
   o.threshold = a.threshold;
@@ -124,7 +124,12 @@ void add_lod_options(CLI::App& app, LodArgs* a) {
       ->check(CLI::IsMember({"cumulative", "step"}))
       ->capture_default_str();
   app.add_option("--threshold", a->threshold, "delta, JOD per swap")->capture_default_str();
-  app.add_option("--metric", a->metric, "msdm2, fmpd or both")->capture_default_str();
+  app.add_option("--metric", a->metric,
+                 "cvvdp: each swap distance is searched for with the level rendered at that distance's "
+                 "screen size (ColorVideoVDP, worst view); msdm2, fmpd or msdm2,fmpd: the Geo-metric "
+                 "model's inverse")
+      ->capture_default_str();
+  a->rendered.add(app);
   a->appearance.add(app,
                     "under --qp auto a qp must keep the level's appearance error <= X; otherwise "
                     "levels are only flagged");

@@ -9,6 +9,7 @@
 #include "tuner/html_report.h"
 #include "tuner/rd.h"
 #include "tuner/tune_cli.h"
+#include "tuner/tune_input.h"
 
 namespace {
 
@@ -20,6 +21,7 @@ struct RdArgs {
   jt::tuner::ViewingCli viewing;
   jt::tuner::GridCli grid;
   jt::tuner::AppearanceCli appearance;
+  jt::tuner::RenderViewsCli rendered;
 };
 
 int run_rd(const RdArgs& a) {
@@ -27,17 +29,19 @@ int run_rd(const RdArgs& a) {
   for (const std::string* path : {&a.csv, &a.svg, &a.html})
     if (!path->empty()) jt::check_output_path(*path);
   if (!a.html.empty()) three_dir();  // fail before the work when three.js is missing
-  const jt::LoadedMesh loaded = jt::load_mesh(a.mesh);
+  const TuneInput input = load_tune_input(a.mesh);
+  const jt::LoadedMesh& loaded = input.loaded;
   RdOptions o;
   o.grid = a.grid.options(a.viewing.model());
   o.grid.shading = a.appearance.shading_choice();
+  o.rendered = a.rendered.options();
   o.viewing = a.viewing.spec();
   o.threshold = a.threshold;
   o.appearance_threshold = a.appearance.threshold;
   if (a.y == "appearance" && !o.grid.shading)
     throw std::runtime_error("--y appearance needs --shading flat|phong");
   o.progress = terminal_progress("rd", a.quiet);
-  const RdResult rd = rate_distortion(loaded.mesh, o);
+  const RdResult rd = rate_distortion(loaded.mesh, o, input.source(o.grid.attributes, o.grid.encode));
   if (o.progress) std::fprintf(stderr, "\n");
   const std::string csv = rd_csv(rd);
   if (!a.csv.empty()) jt::write_file_atomically(a.csv, csv);
@@ -53,6 +57,7 @@ jt::cli::RegisterCommand reg{
       auto a = std::make_shared<RdArgs>();
       app.add_option("mesh", a->mesh, "input mesh")->required();
       a->grid.add(app);
+      a->rendered.add(app);
       a->viewing.add(app);
       app.add_option("--threshold", a->threshold, "JOD budget for the within_budget column")
           ->capture_default_str();

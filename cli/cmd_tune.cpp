@@ -82,7 +82,6 @@ int run_tune(const TuneArgs& a) {
 
 void add_tune_options(CLI::App& app, TuneArgs* a) {
   app.add_option("mesh", a->mesh, "input mesh")->required();
-  a->run.with_rendered = true;
   a->run.add(app);
   app.add_flag("--best-effort", a->best_effort,
                "when nothing is within budget, take the best JOD and exit 0");

@@ -371,22 +371,9 @@ Scene build_mesh_scene(const Mesh& mesh, const std::string& name,
                        std::shared_ptr<const MaterialSet> materials) {
   Scene s;
   s.materials = std::move(materials);
-  std::vector<Eigen::Vector3f> smooth;
-  if (!mesh.has_normals()) {
-    std::vector<Eigen::Vector3d> acc(mesh.positions.size(), Eigen::Vector3d::Zero());
-    for (const Tri& f : mesh.faces) {
-      if (f[0] >= acc.size() || f[1] >= acc.size() || f[2] >= acc.size())
-        throw MeshIoError(name + ": face index out of range");
-      // The unnormalised cross product weights each face by its area.
-      const Eigen::Vector3d c =
-          (mesh.positions[f[1]] - mesh.positions[f[0]]).cross(mesh.positions[f[2]] - mesh.positions[f[0]]);
-      for (std::uint32_t v : f) acc[v] += c;
-    }
-    smooth.resize(acc.size());
-    for (std::size_t v = 0; v < acc.size(); ++v)
-      smooth[v] = acc[v].squaredNorm() > 0 ? Eigen::Vector3f(acc[v].normalized().cast<float>())
-                                           : Eigen::Vector3f::UnitZ();
-  }
+  // Without normals the mesh is drawn flat, as glTF draws a primitive without NORMAL: that is how
+  // the files jodtune writes for it look in every glTF viewer, so it is what a viewer judges.
+  const bool flat = !mesh.has_normals();
   TriangleList list;
   const std::size_t n = mesh.faces.size() * 3;
   if (n > std::size_t(UINT32_MAX)) throw MeshIoError(name + ": too many triangles to render");
@@ -401,11 +388,8 @@ Scene build_mesh_scene(const Mesh& mesh, const std::string& name,
       out[std::size_t(k)] = std::uint32_t(s.positions.size());
       s.positions.push_back(mesh.positions[v].cast<float>());
       Eigen::Vector3f nv = Eigen::Vector3f::UnitZ();
-      if (!mesh.has_normals()) {
-        nv = smooth[v];
-      } else if (mesh.normal_faces[f][std::size_t(k)] < mesh.normals.size()) {
+      if (!flat && mesh.normal_faces[f][std::size_t(k)] < mesh.normals.size())
         nv = mesh.normals[mesh.normal_faces[f][std::size_t(k)]];
-      }
       if (nv.squaredNorm() > 0) nv.normalize();
       s.normals.push_back(nv);
       s.tangents.push_back(Eigen::Vector4f::Zero());
@@ -413,7 +397,7 @@ Scene build_mesh_scene(const Mesh& mesh, const std::string& name,
       s.colors.push_back(mesh.has_colors() ? mesh.colors[v] : Eigen::Vector3f::Ones());
     }
     if (tri[0] == tri[1] || tri[1] == tri[2] || tri[0] == tri[2]) continue;
-    list.add(out, 0, false, s.materials->materials[0].double_sided);
+    list.add(out, 0, flat, s.materials->materials[0].double_sided);
   }
   finish(s, list, name);
   return s;

@@ -90,9 +90,10 @@ Scene build_scene(const GltfAsset& asset, const GeometryOf& geometry_of);
 Scene build_scene(const GltfAsset& asset, const GeometryOf& geometry_of,
                   std::shared_ptr<const MaterialSet> materials);
 Scene build_scene(const GltfAsset& asset);  // the geometry as read
-// A bare mesh with the default grey material; per-corner normals when it has them, otherwise
-// area-weighted vertex normals of the welded positions (smooth shading, as mesh viewers draw it);
-// COLOR_0 from Mesh::colors; texture coordinates are not used (there is no texture).
+// A bare mesh with the default grey material; per-corner normals when it has them, otherwise flat
+// shading, as glTF draws a primitive without NORMAL (jodtune's GLB of such a mesh has none, so
+// that is how what it ships looks); COLOR_0 from Mesh::colors; texture coordinates are not used (there is no
+// texture).
 Scene build_scene(const Mesh& mesh, const std::string& name);
 // The same with another material (untextured: its texture refs are ignored).
 Scene build_scene(const Mesh& mesh, const std::string& name, const Material& material);

@@ -74,6 +74,13 @@ const PrimitiveGeometry& AssetSource::geometry(std::size_t i, std::size_t level)
   return chains_[i][std::min(level, chains_[i].size() - 1)].geometry;
 }
 
+std::vector<PrimitiveGeometry> AssetSource::level_primitives(std::size_t level) const {
+  std::vector<PrimitiveGeometry> out(asset_->primitives.size());
+  for (std::size_t i = 0; i < out.size(); ++i)
+    if (asset_->primitives[i].tuned) out[i] = geometry(i, level);
+  return out;
+}
+
 const std::vector<lod::LodLevel>& AssetSource::build_levels(const std::vector<double>& ratios,
                                                             const lod::SimplifyOptions& options) {
   const auto& prims = asset_->primitives;

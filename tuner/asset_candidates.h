@@ -74,6 +74,7 @@ class AssetSource : public CandidateSource {
   // `simplify`; returns the bytes written.
   std::size_t write_uncompressed(std::size_t level, const std::string& path) const override;
   std::size_t uncompressed_level_bytes(std::size_t level) const override;
+  std::vector<PrimitiveGeometry> level_primitives(std::size_t level) const override;
   // Each tuned primitive alone, in world space over all its instances: the input's and the
   // candidate's (empty meshes for primitives that are not tuned).
   struct PrimitivePair {

@@ -144,9 +144,7 @@ std::size_t CandidateGrid::bytes(const GridIndex& c) const {
 }
 
 retarget::CandidateKind CandidateGrid::kind_of(std::size_t level) const {
-  // A level that kept every triangle is the original geometry: only quantization changed it.
-  return (*levels_)[level].faces == original_faces_ ? retarget::CandidateKind::Quantization
-                                                    : retarget::CandidateKind::Both;
+  return candidate_kind((*levels_)[level].faces, original_faces_, /*quantized=*/true);
 }
 
 CandidateRecord CandidateGrid::score(const codecs::Encoded& encoded, retarget::CandidateKind kind) const {

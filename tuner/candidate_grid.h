@@ -26,7 +26,7 @@ std::string to_string(Container container);
 struct GridOptions {
   std::vector<double> ratios = {1, 0.5, 0.25, 0.125, 0.0625};
   std::vector<int> qps = {6, 7, 8, 9, 10, 11, 12, 13, 14, 15, 16};
-  MetricChoice metric = MetricChoice::Both;
+  MetricChoice metric = kDefaultMetric;
   std::optional<metric::Shading> shading;  // set: the appearance metric is computed too (raw)
   Container container = Container::Glb;
   retarget::DistanceModel distance_model = retarget::DistanceModel::Fitted;

@@ -39,6 +39,9 @@ class CandidateSource {
   virtual std::size_t uncompressed_bytes() const = 0;
   // The geometry's share of that (all of it for a bare mesh).
   virtual std::size_t uncompressed_geometry_bytes() const = 0;
+  // Each primitive's geometry at `level`, uncompressed, in the asset's primitive order (empty for
+  // untuned ones): what an uncompressed level draws with its materials. Empty for a bare mesh.
+  virtual std::vector<PrimitiveGeometry> level_primitives(std::size_t /*level*/) const { return {}; }
   // The glTF asset the candidates are written back into (nullptr for a bare mesh): what the
   // rendered JOD draws, with its materials and textures.
   virtual std::shared_ptr<const GltfAsset> gltf_asset() const { return nullptr; }

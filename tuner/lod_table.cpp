@@ -27,72 +27,143 @@ namespace {
 
 constexpr double kDegToRad = 3.14159265358979323846 / 180.0;
 
-// A level as it would ship: the decoded mesh when Draco-encoded (what the metrics must see), the
-// level itself otherwise.
-struct Shipped {
-  Mesh mesh;
-  std::size_t bytes = 0;
-  int qp = 0;
-};
-
-Shipped ship(const CandidateSource& source, const lod::LodLevel& level, std::size_t index, int qp,
-             const codecs::EncodeOptions& base) {
-  Shipped s;
-  if (qp <= 0) {
-    s.mesh = level.mesh;
-    s.bytes = source.uncompressed_level_bytes(index);
-    return s;
-  }
-  codecs::EncodeOptions e = base;
-  e.qp = qp;
-  codecs::Encoded enc = source.encode(index, e);
-  s.mesh = std::move(enc.decoded);
-  s.bytes = enc.glb_bytes;
-  s.qp = qp;
-  return s;
+void check_options(const LodTableOptions& o) {
+  if (!(o.threshold > 0.0))
+    throw std::invalid_argument("LOD threshold must be > 0, got " + std::to_string(o.threshold));
+  if (o.qp_auto && o.auto_qps.empty()) throw std::invalid_argument("automatic qp needs qps to choose from");
+  check_appearance_threshold(o.appearance_threshold, o.shading);
 }
 
-struct DistanceNeed {
-  double distance = 0.0;
-  std::string metric;  // the metric that needed the largest distance
+std::unique_ptr<SwapJudge> make_judge(const Mesh& mesh, const LodTableOptions& o,
+                                      const CandidateSource& source, double me) {
+  const SwapGeometry geometry{o.viewing, me, o.distance_model};
+  if (o.metric != MetricChoice::Cvvdp)
+    return geometric_swap_judge(mesh, mesh.num_faces(), o.metric, o.shading, geometry);
+  const std::shared_ptr<const GltfAsset> asset = source.gltf_asset();
+  auto base = asset ? std::make_unique<RenderedScorer>(asset, o.rendered)
+                    : std::make_unique<RenderedScorer>(mesh, o.rendered);
+  return rendered_swap_judge(std::move(base), geometry);
+}
+
+// The measured levels and where they swap in.
+struct PlacedLevels {
+  std::vector<ShippedLevel> shipped;
+  std::vector<std::size_t> ids;  // the judge's
+  std::vector<DistanceNeed> swaps;
 };
 
-// The model's inverse over every (metric, type) pair a level uses: all of them must hold the
-// budget, so the level needs the largest distance any of them needs.
-class SwapModel {
- public:
-  SwapModel(const LodTableOptions& o, double me) : o_(o), me_(me) {}
+double budget_of(const LodTableOptions& o, std::size_t i) {
+  return o.criterion == SwapCriterion::Cumulative ? double(i) * o.threshold : o.threshold;
+}
 
-  DistanceNeed need(const MetricValues& v, retarget::CandidateKind kind, double budget) const {
-    const retarget::TypeTable types;
-    std::vector<std::string> type_names;
-    if (kind != retarget::CandidateKind::Simplification) type_names.push_back(types.quantization);
-    if (kind != retarget::CandidateKind::Quantization) type_names.push_back(types.simplification);
-    DistanceNeed out;
-    auto consider = [&](const char* metric, const char* label, double x) {
-      if (!std::isfinite(x)) return;
-      for (const auto& type : type_names) {
-        const double d = retarget::min_distance_within_budget(
-            metric, type, x, budget, me_, o_.viewing.fov_deg, o_.viewing.display_fov_deg, o_.distance_model);
-        if (out.metric.empty() || d > out.distance) {
-          out.distance = d;
-          out.metric = label;
-        }
+// Step compares each level with the previous one as shipped; cumulative with the original.
+const ShippedLevel* reference_of(const LodTableOptions& o, const std::vector<ShippedLevel>& shipped,
+                                 std::size_t i) {
+  return i > 0 && o.criterion == SwapCriterion::Step ? &shipped[i - 1] : nullptr;
+}
+
+// Every level at one qp (or uncompressed): ship, measure, place.
+PlacedLevels place_fixed_qp(const LodTableOptions& o, const CandidateSource& source,
+                            const std::vector<lod::LodLevel>& levels, SwapJudge& judge) {
+  const std::size_t n = levels.size();
+  PlacedLevels p;
+  p.shipped.resize(n);
+  const int qp = o.qp.value_or(0);
+  tbb::parallel_for(std::size_t(0), n,
+                    [&](std::size_t i) { p.shipped[i] = ship_level(source, levels[i], i, qp, o.encode); });
+  std::vector<SwapJudge::Request> requests(n);
+  for (std::size_t i = 0; i < n; ++i) requests[i] = {&p.shipped[i], reference_of(o, p.shipped, i)};
+  p.ids = judge.measure(requests);
+  p.swaps.resize(n);
+  for (std::size_t i = 1; i < n; ++i)
+    p.swaps[i] = judge.need(p.ids[i], budget_of(o, i), p.swaps[i - 1].distance);
+  return p;
+}
+
+// --qp auto: level by level, because a level's reference (step) and its swap distance depend on
+// the previous level's choice. A qp is acceptable when the encoded level holds its budget where the
+// plain level would swap in, so encoding does not push the swap farther out; level 0 is held to
+// delta at the nearest viewing given. Without an acceptable qp, the one closest to holding.
+PlacedLevels place_auto_qp(const LodTableOptions& o, const CandidateSource& source,
+                           const std::vector<lod::LodLevel>& levels, SwapJudge& judge) {
+  const std::size_t n = levels.size();
+  PlacedLevels p;
+  p.shipped.reserve(n);  // reference_of points into it: no reallocation
+  p.swaps.resize(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    const ShippedLevel* against = reference_of(o, p.shipped, i);
+    std::vector<ShippedLevel> tries(o.auto_qps.size());
+    tbb::parallel_for(std::size_t(0), tries.size(), [&](std::size_t k) {
+      tries[k] = ship_level(source, levels[i], i, o.auto_qps[k], o.encode);
+    });
+    std::vector<SwapJudge::Request> requests;
+    for (const ShippedLevel& t : tries) requests.push_back({&t, against});
+    const std::vector<std::size_t> ids = judge.measure(requests);
+    const double previous = i > 0 ? p.swaps[i - 1].distance : 0.0;
+    double target = 0.0;
+    if (i > 0) {
+      const ShippedLevel plain = ship_level(source, levels[i], i, 0, o.encode);
+      const std::size_t plain_id = judge.measure({{&plain, against}}).front();
+      target = judge.need(plain_id, budget_of(o, i), previous).distance;
+    }
+    std::size_t pick = tries.size(), fallback = 0;
+    double fallback_cost = std::numeric_limits<double>::infinity();
+    for (std::size_t k = 0; k < tries.size(); ++k) {
+      const double cost = i == 0 ? -judge.jod_nearest(ids[k]) - o.threshold
+                                 : judge.shortfall(ids[k], budget_of(o, i), target);
+      const bool ok =
+          cost <= 0.0 && appearance_within(judge.values(ids[k]).appearance, o.appearance_threshold);
+      if (ok && (pick == tries.size() || tries[k].bytes() < tries[pick].bytes())) pick = k;
+      if (cost < fallback_cost) {
+        fallback_cost = cost;
+        fallback = k;
       }
-    };
-    consider("MSDM2", "msdm2", v.msdm2);
-    consider("FMPD", "fmpd", v.fmpd);
-    return out;
+    }
+    if (pick == tries.size()) pick = fallback;
+    p.shipped.push_back(std::move(tries[pick]));
+    p.ids.push_back(ids[pick]);
+    if (i > 0) p.swaps[i] = judge.need(ids[pick], budget_of(o, i), previous);
   }
+  return p;
+}
 
-  double jod_at(const MetricValues& v, retarget::CandidateKind kind, double distance) const {
-    return judge(v, kind, o_.viewing.at_distance(distance, me_), o_.distance_model).jod;
+// The engine-facing row of each level: swap distance, screen sizes, the JOD there.
+std::vector<LodRow> table_rows(const LodTableOptions& o, const LodTable& table, PlacedLevels& p,
+                               const std::vector<lod::LodLevel>& levels, SwapJudge& judge) {
+  const double tan_half_fov = std::tan(0.5 * o.viewing.fov_deg * kDegToRad);
+  std::vector<LodRow> rows;
+  for (std::size_t i = 0; i < p.shipped.size(); ++i) {
+    LodRow row;
+    row.level = i;
+    row.ratio = levels[i].ratio;
+    row.faces = p.shipped[i].shipped.decoded.num_faces();
+    row.vertices = p.shipped[i].shipped.decoded.num_vertices();
+    row.qp = p.shipped[i].qp;
+    row.bytes = p.shipped[i].bytes();
+    row.metrics = judge.values(p.ids[i]);
+    row.budget = i == 0 ? o.threshold : budget_of(o, i);
+    row.swap_distance = p.swaps[i].distance;
+    row.decided_by = p.swaps[i].metric;
+    row.budget_reached = p.swaps[i].reached;
+    if (i == 0) {
+      // Level 0 is on screen from point-blank range; with a qp its JOD is stated at the nearest
+      // viewing given (default the study's close view).
+      row.jod_at_swap = p.shipped[i].qp > 0 ? judge.jod_nearest(p.ids[0]) : 0.0;
+    } else if (row.swap_distance > 0.0) {
+      // Unity: object height (2·me) over the view's height at that distance; Unreal: the bounding
+      // sphere's projected diameter over the screen height (its ComputeBoundsScreenSize).
+      const double s = (table.me / row.swap_distance) / tan_half_fov;
+      row.screen_fraction = s;
+      row.unity_transition_height = std::min(1.0, s);
+      row.unreal_screen_size = (table.bounding_radius / row.swap_distance) / tan_half_fov;
+      row.jod_at_swap = judge.jod_at(p.ids[i], row.swap_distance);
+    }
+    row.mesh = std::move(p.shipped[i].shipped.decoded);
+    row.source_level = i;
+    rows.push_back(std::move(row));
   }
-
- private:
-  const LodTableOptions& o_;
-  double me_;
-};
+  return rows;
+}
 
 }  // namespace
 
@@ -100,127 +171,18 @@ LodTable build_lod_table(const Mesh& mesh, const LodTableOptions& o,
                          std::shared_ptr<CandidateSource> source) {
   const auto start = std::chrono::steady_clock::now();
   if (mesh.num_faces() == 0) throw std::runtime_error("mesh has no faces");
-  if (!(o.threshold > 0.0)) throw std::runtime_error("LOD threshold must be > 0");
-  if (o.qp_auto && o.auto_qps.empty()) throw std::runtime_error("--qp auto needs qps to choose from");
+  check_options(o);
   LodTable table;
   table.source = source ? std::move(source) : std::shared_ptr<CandidateSource>(mesh_source(mesh));
   table.me = object_half_size(mesh);
   table.bounding_radius = 0.5 * mesh.bbox().diagonal();
   if (!(table.me > 0.0)) throw std::runtime_error("mesh has a degenerate bounding box");
-  const SwapModel model(o, table.me);
-  const retarget::Viewing nearest = o.viewing.resolve(table.me);
 
   const std::vector<lod::LodLevel>& levels = table.source->build_levels(o.ratios, o.simplify);
-  const std::size_t n = levels.size();
-  std::vector<Shipped> shipped(n);
-  std::vector<MetricValues> values(n);
-  std::vector<double> distance(n, 0.0);
-  std::vector<std::string> decided(n);
-  check_appearance_threshold(o.appearance_threshold, o.shading);
-  const ReferenceScorer original(mesh, o.metric, o.shading);
-
-  auto kind_of = [&](std::size_t i, int qp) {
-    if (levels[i].faces == mesh.num_faces()) return retarget::CandidateKind::Quantization;
-    return qp > 0 ? retarget::CandidateKind::Both : retarget::CandidateKind::Simplification;
-  };
-  auto budget_of = [&](std::size_t i) {
-    return o.criterion == SwapCriterion::Cumulative ? double(i) * o.threshold : o.threshold;
-  };
-
-  if (!o.qp_auto) {
-    const int qp = o.qp.value_or(0);
-    tbb::parallel_for(std::size_t(0), n,
-                      [&](std::size_t i) { shipped[i] = ship(*table.source, levels[i], i, qp, o.encode); });
-    // Step compares each level with the previous one as shipped; cumulative with the original.
-    tbb::parallel_for(std::size_t(0), n, [&](std::size_t i) {
-      if (i == 0 || o.criterion == SwapCriterion::Cumulative)
-        values[i] = original.measure(shipped[i].mesh);
-      else
-        values[i] = ReferenceScorer(shipped[i - 1].mesh, o.metric, o.shading).measure(shipped[i].mesh);
-    });
-    for (std::size_t i = 1; i < n; ++i) {
-      const DistanceNeed need = model.need(values[i], kind_of(i, qp), budget_of(i));
-      distance[i] = std::max(need.distance, distance[i - 1]);
-      decided[i] = need.metric;
-    }
-  } else {
-    // Level by level, because a level's reference (step) and its swap distance depend on the
-    // previous level's choice.
-    for (std::size_t i = 0; i < n; ++i) {
-      std::unique_ptr<ReferenceScorer> previous;
-      if (i > 0 && o.criterion == SwapCriterion::Step)
-        previous = std::make_unique<ReferenceScorer>(shipped[i - 1].mesh, o.metric, o.shading);
-      const ReferenceScorer& ref = previous ? *previous : original;
-      std::vector<Shipped> tries(o.auto_qps.size());
-      std::vector<MetricValues> scored(o.auto_qps.size());
-      tbb::parallel_for(std::size_t(0), tries.size(), [&](std::size_t k) {
-        tries[k] = ship(*table.source, levels[i], i, o.auto_qps[k], o.encode);
-        scored[k] = ref.measure(tries[k].mesh);
-      });
-      // A qp is acceptable when the encoded level holds its budget where the plain level would
-      // swap in, so encoding does not push the swap farther out; level 0 is held to δ at the
-      // nearest viewing given. Without an acceptable qp, the one needing the least distance.
-      double target = 0.0;
-      if (i > 0) {
-        const MetricValues plain = ref.measure(levels[i].mesh);
-        target = std::max(model.need(plain, kind_of(i, 0), budget_of(i)).distance, distance[i - 1]);
-      }
-      std::size_t pick = tries.size(), fallback = 0;
-      double fallback_cost = std::numeric_limits<double>::infinity();
-      for (std::size_t k = 0; k < tries.size(); ++k) {
-        const retarget::CandidateKind kind = kind_of(i, tries[k].qp);
-        const double cost = i == 0 ? -judge(scored[k], kind, nearest, o.distance_model).jod
-                                   : model.need(scored[k], kind, budget_of(i)).distance;
-        const bool ok = (i == 0 ? cost <= o.threshold : cost <= target) &&
-                        appearance_within(scored[k].appearance, o.appearance_threshold);
-        if (ok && (pick == tries.size() || tries[k].bytes < tries[pick].bytes)) pick = k;
-        if (cost < fallback_cost) {
-          fallback_cost = cost;
-          fallback = k;
-        }
-      }
-      if (pick == tries.size()) pick = fallback;
-      shipped[i] = std::move(tries[pick]);
-      values[i] = scored[pick];
-      if (i > 0) {
-        const DistanceNeed need = model.need(values[i], kind_of(i, shipped[i].qp), budget_of(i));
-        distance[i] = std::max(need.distance, distance[i - 1]);
-        decided[i] = need.metric;
-      }
-    }
-  }
-
-  const double tan_half_fov = std::tan(0.5 * o.viewing.fov_deg * kDegToRad);
-  for (std::size_t i = 0; i < n; ++i) {
-    LodRow row;
-    row.level = i;
-    row.ratio = levels[i].ratio;
-    row.faces = shipped[i].mesh.num_faces();
-    row.vertices = shipped[i].mesh.num_vertices();
-    row.qp = shipped[i].qp;
-    row.bytes = shipped[i].bytes;
-    row.metrics = values[i];
-    row.budget = i == 0 ? o.threshold : budget_of(i);
-    row.swap_distance = distance[i];
-    row.decided_by = decided[i];
-    const retarget::CandidateKind kind = kind_of(i, shipped[i].qp);
-    if (i == 0) {
-      // Level 0 is on screen from point-blank range; with a qp its JOD is stated at the nearest
-      // viewing given (default the study's close view).
-      row.jod_at_swap = shipped[i].qp > 0 ? judge(values[0], kind, nearest, o.distance_model).jod : 0.0;
-    } else if (distance[i] > 0.0) {
-      // Unity: object height (2·me) over the view's height at that distance; Unreal: the bounding
-      // sphere's projected diameter over the screen height (its ComputeBoundsScreenSize).
-      const double s = (table.me / distance[i]) / tan_half_fov;
-      row.screen_fraction = s;
-      row.unity_transition_height = std::min(1.0, s);
-      row.unreal_screen_size = (table.bounding_radius / distance[i]) / tan_half_fov;
-      row.jod_at_swap = model.jod_at(values[i], kind, distance[i]);
-    }
-    row.mesh = std::move(shipped[i].mesh);
-    row.source_level = i;
-    table.levels.push_back(std::move(row));
-  }
+  const std::unique_ptr<SwapJudge> judge = make_judge(mesh, o, *table.source, table.me);
+  PlacedLevels placed = o.qp_auto ? place_auto_qp(o, *table.source, levels, *judge)
+                                  : place_fixed_qp(o, *table.source, levels, *judge);
+  table.levels = table_rows(o, table, placed, levels, *judge);
   table.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return table;
 }
@@ -252,20 +214,29 @@ nlohmann::json lod_json(const LodTable& table, const LodTableOptions& o) {
                        o.appearance_threshold
                            ? nlohmann::json(appearance_within(r.metrics.appearance, o.appearance_threshold))
                            : nlohmann::json(nullptr)},
-                      {"decided_by", r.decided_by}});
+                      {"decided_by", r.decided_by},
+                      {"budget_reached", r.budget_reached}});
   }
   nlohmann::json viewing = o.viewing.to_json(table.me);
   viewing["bounding_radius"] = table.bounding_radius;
-  return {{"levels", levels},
-          {"threshold", o.threshold},
-          {"criterion", to_string(o.criterion)},
-          {"metric", to_string(o.metric)},
-          {"shading", o.shading ? nlohmann::json(metric::shading_name(*o.shading)) : nlohmann::json(nullptr)},
-          {"appearance_threshold",
-           o.appearance_threshold ? nlohmann::json(*o.appearance_threshold) : nlohmann::json(nullptr)},
-          {"distance_model", o.distance_model == retarget::DistanceModel::Fitted ? "fitted" : "paper"},
-          {"viewing", viewing},
-          {"seconds", table.seconds}};
+  return {
+      {"levels", levels},
+      {"threshold", o.threshold},
+      {"criterion", to_string(o.criterion)},
+      {"metric", to_string(o.metric)},
+      {"shading", o.shading ? nlohmann::json(metric::shading_name(*o.shading)) : nlohmann::json(nullptr)},
+      {"appearance_threshold",
+       o.appearance_threshold ? nlohmann::json(*o.appearance_threshold) : nlohmann::json(nullptr)},
+      {"rendered", o.metric == MetricChoice::Cvvdp
+                       ? nlohmann::json{{"views", o.rendered.views},
+                                        {"display", o.rendered.viewing.display.name},
+                                        {"samples_per_side", o.rendered.settings.samples_per_side},
+                                        {"aggregate", "worst view"},
+                                        {"swap_search", "grow x1.5 from the previous swap, then 5 halvings"}}
+                       : nlohmann::json(nullptr)},
+      {"distance_model", o.distance_model == retarget::DistanceModel::Fitted ? "fitted" : "paper"},
+      {"viewing", viewing},
+      {"seconds", table.seconds}};
 }
 
 nlohmann::json write_lod_dir(LodTable& table, const LodTableOptions& o, const std::string& dir) {

@@ -11,6 +11,8 @@
 #include "codecs/draco_codec.h"
 #include "lod/simplify.h"
 #include "tuner/candidate_source.h"
+#include "tuner/lod_judges.h"
+#include "tuner/rendered_scorer.h"
 #include "tuner/scorer.h"
 #include "tuner/viewing_spec.h"
 
@@ -30,7 +32,10 @@ struct LodTableOptions {
   std::vector<int> auto_qps = {6, 7, 8, 9, 10, 11, 12, 13, 14, 15, 16};
   SwapCriterion criterion = SwapCriterion::Cumulative;
   double threshold = 0.7;  // δ: the paper found 0.7 JOD matched an artist's choices for popping
-  MetricChoice metric = MetricChoice::Both;
+  // Cvvdp: each swap distance is searched for with the level rendered at that distance's screen
+  // size and judged by ColorVideoVDP (tuner/lod_judges.h); the geometric choices invert the model.
+  MetricChoice metric = kDefaultMetric;
+  RenderedOptions rendered;  // views, display and samples of the rendered JOD
   // Set: every level also reports its appearance error (against the same reference as its metrics).
   std::optional<metric::Shading> shading;
   // Needs shading. It has no viewing distance in it, so it cannot move a swap distance and does not
@@ -60,9 +65,10 @@ struct LodRow {
   double unreal_screen_size = 1.0;        // Unreal LOD screen size at the swap
   std::optional<double> jod_at_swap;      // the prediction at the swap distance
   std::string decided_by;                 // metric that set the distance
-  std::string file;                       // set when written
-  Mesh mesh;                              // the level as shipped (decoded when encoded): what the metrics saw
-  std::size_t source_level = 0;           // the source's level this row ships
+  bool budget_reached = true;    // false: the budget does not hold even at the farthest distance searched
+  std::string file;              // set when written
+  Mesh mesh;                     // the level as shipped (decoded when encoded): what the metrics saw
+  std::size_t source_level = 0;  // the source's level this row ships
 };
 
 struct LodTable {

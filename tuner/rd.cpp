@@ -46,7 +46,7 @@ double bits_per_vertex(const CandidateRecord& row, std::size_t original_vertices
   return original_vertices ? 8.0 * double(row.bytes) / double(original_vertices) : 0.0;
 }
 
-RdResult rate_distortion(const Mesh& mesh, const RdOptions& o) {
+RdResult rate_distortion(const Mesh& mesh, const RdOptions& o, std::unique_ptr<CandidateSource> source) {
   const auto start = std::chrono::steady_clock::now();
   RdResult rd;
   rd.original_vertices = mesh.num_vertices();
@@ -54,7 +54,9 @@ RdResult rate_distortion(const Mesh& mesh, const RdOptions& o) {
   const double me = object_half_size(mesh);
   if (!(me > 0.0)) throw std::runtime_error("mesh has a degenerate bounding box");
   rd.viewing = o.viewing.resolve(me);
-  CandidateGrid grid(mesh, o.grid, rd.viewing, o.threshold, o.appearance_threshold);
+  GridOptions grid_options = o.grid;
+  if (grid_options.metric == MetricChoice::Cvvdp) grid_options.rendered = rendered_at(o.rendered, rd.viewing);
+  CandidateGrid grid(std::move(source), mesh, grid_options, rd.viewing, o.threshold, o.appearance_threshold);
   std::vector<GridIndex> all;
   for (std::size_t l = 0; l < grid.num_levels(); ++l)
     for (std::size_t q = 0; q < grid.num_qps(); ++q) all.push_back({l, q});

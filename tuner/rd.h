@@ -13,6 +13,9 @@ namespace jt::tuner {
 
 struct RdOptions {
   GridOptions grid;
+  // The rendered JOD's views, display and samples (its visual angle is the viewing's), for
+  // grid.metric Cvvdp.
+  RenderedOptions rendered;
   ViewingSpec viewing;
   double threshold = 1.0;  // only for the within_budget column
   // With grid.shading, also only for the within_budget column; every row reports its appearance.
@@ -27,7 +30,10 @@ struct RdResult {
   double seconds = 0.0;
 };
 
-RdResult rate_distortion(const Mesh& mesh, const RdOptions& options);
+// `source` supplies the candidates (a glTF asset's, drawn with its materials by the rendered JOD);
+// without one the mesh itself is simplified and encoded.
+RdResult rate_distortion(const Mesh& mesh, const RdOptions& options,
+                         std::unique_ptr<CandidateSource> source = nullptr);
 
 // Rate normalised by the ORIGINAL mesh's vertex count, so levels of one mesh share an x axis.
 double bits_per_vertex(const CandidateRecord& row, std::size_t original_vertices);

@@ -24,6 +24,11 @@ void check_options(const RenderedOptions& o) {
 }
 }  // namespace
 
+RenderedOptions rendered_at(RenderedOptions options, const retarget::Viewing& viewing) {
+  options.viewing.visual_angle_deg = viewing.visual_angle_deg;
+  return options;
+}
+
 metric::cvvdp::Image to_cvvdp_image(const render::RgbImage& image) {
   metric::cvvdp::Image out;
   out.width = image.width;
@@ -36,7 +41,10 @@ metric::cvvdp::Image to_cvvdp_image(const render::RgbImage& image) {
 RenderedScorer::RenderedScorer(const Mesh& reference, const RenderedOptions& options)
     : options_(options), display_(metric::cvvdp::display_model(options.viewing.display.name)) {
   check_options(options_);
-  prepare(render::build_scene(reference, "reference"));
+  reference_scene_ = std::make_shared<const render::Scene>(render::build_scene(reference, "reference"));
+  frame_center_ = reference_scene_->center;
+  frame_radius_ = reference_scene_->radius;
+  prepare();
 }
 
 RenderedScorer::RenderedScorer(std::shared_ptr<const GltfAsset> asset, const RenderedOptions& options)
@@ -45,16 +53,39 @@ RenderedScorer::RenderedScorer(std::shared_ptr<const GltfAsset> asset, const Ren
       asset_(std::move(asset)) {
   check_options(options_);
   materials_ = render::load_materials(*asset_);
-  prepare(render::build_scene(
+  reference_scene_ = std::make_shared<const render::Scene>(render::build_scene(
       *asset_, [this](std::size_t i) -> const PrimitiveGeometry& { return asset_->primitives[i].geometry; },
       materials_));
+  frame_center_ = reference_scene_->center;
+  frame_radius_ = reference_scene_->radius;
+  prepare();
+}
+
+RenderedScorer::RenderedScorer(const RenderedScorer& from, double visual_angle_deg,
+                               std::shared_ptr<const render::Scene> reference)
+    : options_(from.options_),
+      display_(from.display_),
+      asset_(from.asset_),
+      materials_(from.materials_),
+      reference_scene_(reference ? std::move(reference) : from.reference_scene_),
+      frame_center_(from.frame_center_),
+      frame_radius_(from.frame_radius_) {
+  options_.viewing.visual_angle_deg = visual_angle_deg;
+  check_options(options_);
+  prepare();
+}
+
+std::unique_ptr<RenderedScorer> RenderedScorer::at_visual_angle(
+    double visual_angle_deg, std::shared_ptr<const render::Scene> reference) const {
+  return std::unique_ptr<RenderedScorer>(new RenderedScorer(*this, visual_angle_deg, std::move(reference)));
 }
 
 RenderedScorer::~RenderedScorer() = default;
 
-void RenderedScorer::prepare(const render::Scene& reference) {
+void RenderedScorer::prepare() {
   const auto start = std::chrono::steady_clock::now();
-  cameras_ = render::frame_views(reference.center, reference.radius, options_.views, options_.viewing);
+  const render::Scene& reference = *reference_scene_;
+  cameras_ = render::frame_views(frame_center_, frame_radius_, options_.views, options_.viewing);
   std::vector<std::unique_ptr<metric::cvvdp::Reference>> refs(cameras_.size());
   tbb::parallel_for(std::size_t(0), cameras_.size(), [&](std::size_t k) {
     refs[k] = std::make_unique<metric::cvvdp::Reference>(
@@ -86,21 +117,30 @@ RenderedScore RenderedScorer::score_mesh(const Mesh& candidate) const {
   return score_scene(render::build_scene(candidate, "candidate"));
 }
 
-RenderedScore RenderedScorer::score_primitives(const std::vector<PrimitiveGeometry>& primitives) const {
+render::Scene RenderedScorer::primitives_scene(const std::vector<PrimitiveGeometry>& primitives) const {
   if (!asset_) throw std::logic_error("rendered scorer: built on a bare mesh, given asset primitives");
   if (primitives.size() != asset_->primitives.size())
     throw std::logic_error("rendered scorer: the candidate has " + std::to_string(primitives.size()) +
                            " primitives, the asset " + std::to_string(asset_->primitives.size()));
-  return score_scene(render::build_scene(
+  return render::build_scene(
       *asset_,
       [&](std::size_t i) -> const PrimitiveGeometry& {
         return asset_->primitives[i].tuned ? primitives[i] : asset_->primitives[i].geometry;
       },
-      materials_));
+      materials_);
+}
+
+RenderedScore RenderedScorer::score_primitives(const std::vector<PrimitiveGeometry>& primitives) const {
+  return score_scene(primitives_scene(primitives));
 }
 
 RenderedScore RenderedScorer::score(const codecs::Encoded& candidate) const {
-  return asset_ ? score_primitives(candidate.primitives) : score_mesh(candidate.decoded);
+  return score_scene(candidate_scene(candidate));
+}
+
+render::Scene RenderedScorer::candidate_scene(const codecs::Encoded& candidate) const {
+  return asset_ ? primitives_scene(candidate.primitives)
+                : render::build_scene(candidate.decoded, "candidate");
 }
 
 }  // namespace jt::tuner

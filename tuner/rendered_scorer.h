@@ -24,6 +24,7 @@
 #include "core/mesh.h"
 #include "metric/cvvdp/cvvdp.h"
 #include "render/renderer.h"
+#include "retarget/viewing.h"
 
 namespace jt::tuner {
 
@@ -34,6 +35,10 @@ struct RenderedOptions {
   int views = render::kDefaultViews;  // the first `views` of render::view_directions()
   render::RenderSettings settings;
 };
+
+// `options` at the visual angle of `viewing` (the one the geometric model is told), so both judge
+// one scene.
+RenderedOptions rendered_at(RenderedOptions options, const retarget::Viewing& viewing);
 
 struct RenderedScore {
   std::vector<double> view_cvvdp;  // ColorVideoVDP JOD of each view (10 = indistinguishable)
@@ -60,18 +65,35 @@ class RenderedScorer {
   // Any scene, seen from the reference's cameras.
   RenderedScore score_scene(const render::Scene& scene) const;
 
+  // The scene a candidate draws as, built once when it is scored from several scorers (LOD
+  // tables judge one level at many distances).
+  render::Scene candidate_scene(const codecs::Encoded& candidate) const;
+
+  // The same reference (or `reference`, e.g. the previous level of detail, when given) at another
+  // visual angle, with the cameras still framed on the original and the reference scene, asset
+  // and materials shared, not rebuilt.
+  std::unique_ptr<RenderedScorer> at_visual_angle(
+      double visual_angle_deg, std::shared_ptr<const render::Scene> reference = nullptr) const;
+
   bool renders_asset() const { return asset_ != nullptr; }
   const std::vector<render::Camera>& cameras() const { return cameras_; }
   const RenderedOptions& options() const { return options_; }
   double reference_seconds() const { return reference_seconds_; }
 
  private:
-  void prepare(const render::Scene& reference);
+  RenderedScorer(const RenderedScorer& from, double visual_angle_deg,
+                 std::shared_ptr<const render::Scene> reference);
+  void prepare();
+  render::Scene primitives_scene(const std::vector<PrimitiveGeometry>& primitives) const;
 
   RenderedOptions options_;
   metric::cvvdp::DisplayModel display_;
   std::shared_ptr<const GltfAsset> asset_;
   std::shared_ptr<const render::MaterialSet> materials_;  // the asset's, decoded once
+  std::shared_ptr<const render::Scene> reference_scene_;
+  // The original's bounding sphere: every scorer derived from this one frames its cameras on it.
+  Eigen::Vector3d frame_center_ = Eigen::Vector3d::Zero();
+  double frame_radius_ = 0;
   std::vector<render::Camera> cameras_;
   std::vector<metric::cvvdp::Reference> references_;
   double reference_seconds_ = 0;

@@ -74,6 +74,11 @@ void check_appearance_threshold(const std::optional<double>& threshold,
                              std::to_string(*threshold));
 }
 
+retarget::CandidateKind candidate_kind(std::size_t faces, std::size_t input_faces, bool quantized) {
+  if (faces == input_faces) return retarget::CandidateKind::Quantization;
+  return quantized ? retarget::CandidateKind::Both : retarget::CandidateKind::Simplification;
+}
+
 Judgement judge(const MetricValues& values, retarget::CandidateKind kind, const retarget::Viewing& viewing,
                 retarget::DistanceModel model, const retarget::TypeTable& types,
                 const std::vector<retarget::ModelParams>* params_table) {

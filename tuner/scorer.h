@@ -25,6 +25,11 @@ namespace jt::tuner {
 enum class MetricChoice { Both, Msdm2, Fmpd, Cvvdp };
 // "both" | "msdm2,fmpd" | "msdm2" | "fmpd" | "cvvdp"
 MetricChoice parse_metric_choice(const std::string& name);
+// What decides when nothing is said: the rendered JOD, because it is what the budget promises (a
+// viewer's judgement of what is drawn). The geometric metrics with the shipped Geo-metric fits
+// under-predict the visible error of simplification and over-predict that of quantization on
+// rendered views (README "Rendered JOD"); `msdm2,fmpd` reproduces results made against those fits.
+inline constexpr MetricChoice kDefaultMetric = MetricChoice::Cvvdp;
 std::string to_string(MetricChoice choice);
 
 struct MetricValues {
@@ -76,6 +81,11 @@ struct Judgement {
   std::string decided_type;    // the Geo-metric distortion type whose parameters decided
   bool extrapolated = false;   // the deciding prediction is outside its calibrated range
 };
+
+// What changed a candidate, for picking the distortion types that predict it: a candidate that kept
+// every triangle of the input was only quantized; otherwise it was simplified, and quantized too
+// unless it ships uncompressed.
+retarget::CandidateKind candidate_kind(std::size_t faces, std::size_t input_faces, bool quantized);
 
 // Quantized only → quantization parameters; simplified (and quantized) → both types, larger |JOD|;
 // both metrics → larger |JOD|, MSDM2 first on a tie.

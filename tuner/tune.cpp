@@ -63,10 +63,8 @@ TuneRun tune(const Mesh& mesh, const TuneOptions& options, std::unique_ptr<Candi
   const bool rendered = options.check_rendered || grid_options.metric == MetricChoice::Cvvdp;
   if (rendered) {
     // The views span the same visual angle the geometric model is told, so both judge one scene.
-    RenderedOptions ro = options.rendered;
-    ro.viewing.visual_angle_deg = out.viewing.visual_angle_deg;
-    grid_options.rendered = ro;
-    out.rendered = ro;
+    grid_options.rendered = rendered_at(options.rendered, out.viewing);
+    out.rendered = grid_options.rendered;
   }
   run.grid = std::make_unique<CandidateGrid>(std::move(source), mesh, grid_options, out.viewing,
                                              options.search.threshold, options.search.appearance_threshold);

@@ -81,7 +81,7 @@ inline int parse_bits(const std::string& text, const std::string& flag) {
 struct GridCli {
   std::string ratios = "1,0.5,0.25,0.125,0.0625";
   std::string qp = "6:16";
-  std::string metric = "both";
+  std::string metric;  // empty: kDefaultMetric (TuneRunCli: msdm2,fmpd under --params)
   std::string container = "glb";
   std::string qn = "auto", qt = "auto";
   double normal_error_deg = AttributeRules{}.normal_error_deg;
@@ -95,9 +95,10 @@ struct GridCli {
            "bounding-box side, one grid shared by every primitive)")
         ->capture_default_str();
     app.add_option("--metric", metric,
-                   "msdm2, fmpd or both (both: the larger |JOD| decides); tune also takes cvvdp (the "
-                   "rendered JOD: ColorVideoVDP on rendered views)")
-        ->capture_default_str();
+                   "cvvdp (the rendered JOD: ColorVideoVDP on rendered views, the worst view decides), or "
+                   "the geometric metrics with the shipped Geo-metric fits: msdm2, fmpd or msdm2,fmpd (the "
+                   "larger |JOD| decides). Default: " +
+                       to_string(kDefaultMetric));
     app.add_option("--container", container, "size that counts: glb or drc")
         ->check(CLI::IsMember({"glb", "drc"}))
         ->capture_default_str();
@@ -117,14 +118,11 @@ struct GridCli {
         ->capture_default_str();
   }
 
-  // `rendered_ok`: the command renders (tune); the others have no rendered JOD to decide with.
-  GridOptions options(retarget::DistanceModel model, bool rendered_ok = false) const {
+  GridOptions options(retarget::DistanceModel model) const {
     GridOptions g;
     g.ratios = parse_ratio_list(ratios);
     g.qps = parse_qp_list(qp);
-    g.metric = parse_metric_choice(metric);
-    if (g.metric == MetricChoice::Cvvdp && !rendered_ok)
-      throw std::runtime_error("--metric cvvdp: only tune renders candidates (use msdm2, fmpd or both)");
+    g.metric = metric.empty() ? kDefaultMetric : parse_metric_choice(metric);
     g.container = parse_container(container);
     g.distance_model = model;
     g.attributes.normal_auto = qn == "auto";
@@ -176,29 +174,18 @@ struct AppearanceCli {
   }
 };
 
-// The rendered JOD's options (tune): --check cvvdp, --views, --display, --render-samples, and
-// --params (calibrated retargeting parameters from `jodtune calibrate`).
-struct RenderedCli {
-  std::string check, display = "standard_fhd", params;
+// How the rendered JOD draws (tune, tune-all, rd, lod): --views, --display, --render-samples.
+struct RenderViewsCli {
+  std::string display = "standard_fhd";
   int views = render::kDefaultViews, samples = render::RenderSettings{}.samples_per_side;
 
   void add(CLI::App& app) {
-    app.add_option("--check", check,
-                   "cvvdp: also give the chosen candidate and the baselines their rendered JOD "
-                   "(ColorVideoVDP on rendered views; does not change the choice)");
     app.add_option("--views", views, "rendered JOD: how many of the documented views (1-14)")
         ->capture_default_str();
     app.add_option("--display", display, "rendered JOD: display model (standard_fhd or standard_4k)")
         ->capture_default_str();
     app.add_option("--render-samples", samples, "rendered JOD: samples per pixel side")
         ->capture_default_str();
-    app.add_option("--params", params,
-                   "retargeting parameters from `jodtune calibrate` instead of the shipped table");
-  }
-  bool check_rendered() const {
-    if (!check.empty() && check != "cvvdp")
-      throw std::runtime_error("--check " + check + ": the only check is cvvdp");
-    return check == "cvvdp";
   }
   RenderedOptions options() const {
     RenderedOptions o;
@@ -207,6 +194,29 @@ struct RenderedCli {
     o.settings.samples_per_side = samples;
     return o;
   }
+};
+
+// tune's and tune-all's: the views, --check cvvdp, and --params (calibrated retargeting parameters
+// from `jodtune calibrate`).
+struct RenderedCli {
+  RenderViewsCli views;
+  std::string check, params;
+
+  void add(CLI::App& app) {
+    app.add_option("--check", check,
+                   "cvvdp: also give the chosen candidate and the baselines their rendered JOD "
+                   "(ColorVideoVDP on rendered views; does not change the choice; for geometric --metric)");
+    views.add(app);
+    app.add_option("--params", params,
+                   "retargeting parameters from `jodtune calibrate` instead of the shipped table "
+                   "(geometric --metric)");
+  }
+  bool check_rendered() const {
+    if (!check.empty() && check != "cvvdp")
+      throw std::runtime_error("--check " + check + ": the only check is cvvdp");
+    return check == "cvvdp";
+  }
+  RenderedOptions options() const { return views.options(); }
   std::shared_ptr<const CalibratedParams> params_file() const {
     if (params.empty()) return nullptr;
     return std::make_shared<const CalibratedParams>(read_params_file(params));
@@ -222,24 +232,27 @@ struct TuneRunCli {
   ViewingCli viewing;
   AppearanceCli appearance;
   RenderedCli rendered;
-  // `tune` has the rendered JOD's options (--metric cvvdp, --check, --params); `tune-all` not yet.
-  bool with_rendered = false;
 
   void add(CLI::App& app) {
     search.add(app);
     grid.add(app);
     viewing.add(app);
     appearance.add(app, "accept only appearance error <= X as well as the JOD budget");
-    if (with_rendered) rendered.add(app);
+    rendered.add(app);
   }
   TuneOptions options() const {
     TuneOptions o;
-    o.grid = grid.options(viewing.model(), with_rendered);
-    if (with_rendered) {
-      o.grid.params = rendered.params_file();
-      o.rendered = rendered.options();
-      o.check_rendered = rendered.check_rendered();
+    o.grid = grid.options(viewing.model());
+    o.grid.params = rendered.params_file();
+    // Calibrated parameters are the geometric metrics' mapping: asking for them means scoring with them.
+    if (o.grid.params) {
+      if (grid.metric.empty()) o.grid.metric = MetricChoice::Both;
+      if (o.grid.metric == MetricChoice::Cvvdp)
+        throw std::runtime_error(
+            "--params: calibrated parameters map MSDM2 and FMPD; --metric cvvdp does not use them");
     }
+    o.rendered = rendered.options();
+    o.check_rendered = rendered.check_rendered();
     o.grid.shading = appearance.shading_choice();
     o.viewing = viewing.spec();
     o.search = search.options();

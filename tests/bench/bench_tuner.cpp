@@ -1,6 +1,8 @@
-// `tune` on nefertiti.obj (100K triangles), default grid, smart and exhaustive search: the issue's
-// targets are < 15 s and < 60 s on the 2-core machine; smart search with the appearance metric
-// (Phong) on top shows what --shading costs. Loading is outside the timing.
+// `tune` on nefertiti.obj (100K triangles), default grid: at defaults (the rendered JOD decides,
+// smart search) against the geometric metrics alone (msdm2,fmpd, the default before the rendered
+// JOD: the rendered default may take at most 3x its time), and the geometric metrics with
+// exhaustive search and with the appearance metric (Phong) on top, which shows what --shading
+// costs. Loading is outside the timing.
 #include <benchmark/benchmark.h>
 
 #include <memory>
@@ -14,7 +16,7 @@ namespace {
 
 const jt::Mesh* nefertiti() { return jt::test::shared_mesh("nefertiti.obj"); }
 
-void run(benchmark::State& state, jt::tuner::SearchMode mode,
+void run(benchmark::State& state, jt::tuner::SearchMode mode, jt::tuner::MetricChoice metric,
          std::optional<jt::metric::Shading> shading = std::nullopt) {
   const jt::Mesh* mesh = nefertiti();
   if (!mesh) {
@@ -23,6 +25,7 @@ void run(benchmark::State& state, jt::tuner::SearchMode mode,
   }
   jt::tuner::TuneOptions options;
   options.search.mode = mode;
+  options.grid.metric = metric;
   options.grid.shading = shading;
   std::size_t scored = 0, bytes = 0;
   double jod = 0.0;
@@ -42,12 +45,20 @@ void run(benchmark::State& state, jt::tuner::SearchMode mode,
   state.counters["chosen_jod"] = jod;
 }
 
-void BM_TuneNefertitiSmart(benchmark::State& state) { run(state, jt::tuner::SearchMode::Smart); }
-void BM_TuneNefertitiExhaustive(benchmark::State& state) { run(state, jt::tuner::SearchMode::Exhaustive); }
+using jt::tuner::MetricChoice;
+using jt::tuner::SearchMode;
+void BM_TuneNefertitiDefault(benchmark::State& state) {
+  run(state, SearchMode::Smart, jt::tuner::kDefaultMetric);
+}
+void BM_TuneNefertitiSmart(benchmark::State& state) { run(state, SearchMode::Smart, MetricChoice::Both); }
+void BM_TuneNefertitiExhaustive(benchmark::State& state) {
+  run(state, SearchMode::Exhaustive, MetricChoice::Both);
+}
 void BM_TuneNefertitiSmartPhong(benchmark::State& state) {
-  run(state, jt::tuner::SearchMode::Smart, jt::metric::Shading::Phong);
+  run(state, SearchMode::Smart, MetricChoice::Both, jt::metric::Shading::Phong);
 }
 
+BENCHMARK(BM_TuneNefertitiDefault)->Unit(benchmark::kSecond)->Iterations(1)->UseRealTime();
 BENCHMARK(BM_TuneNefertitiSmart)->Unit(benchmark::kSecond)->Iterations(1)->UseRealTime();
 BENCHMARK(BM_TuneNefertitiExhaustive)->Unit(benchmark::kSecond)->Iterations(1)->UseRealTime();
 BENCHMARK(BM_TuneNefertitiSmartPhong)->Unit(benchmark::kSecond)->Iterations(1)->UseRealTime();

@@ -71,7 +71,11 @@ class LambertSphere : public ::testing::Test {
     m.metallic = 0;
     m.roughness = 1;
     m.specular = 0;
-    scene_ = new jt::render::Scene(jt::render::build_scene(jt::make_icosphere(1.0, 6), "sphere", m));
+    // The sphere's own normals (its positions): without normals a mesh is drawn flat.
+    jt::Mesh sphere = jt::make_icosphere(1.0, 6);
+    for (const auto& p : sphere.positions) sphere.normals.push_back(p.normalized().cast<float>());
+    sphere.normal_faces = sphere.faces;
+    scene_ = new jt::render::Scene(jt::render::build_scene(sphere, "sphere", m));
   }
   static void TearDownTestSuite() {
     delete scene_;

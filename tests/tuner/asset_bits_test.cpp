@@ -211,8 +211,8 @@ TEST(AssetBits, NearCopiesOfGameTopologyScoreInvisible) {
   for (const auto& [name, pieces] : cases) {
     const fs::path in = dir.file(name + ".glb");
     jt::test::write_pieces_glb(in, pieces);
-    const json r =
-        run_json({"tune", in.string(), "--qp", "16", "--ratios", "1", "--json", "--best-effort", "--quiet"});
+    const json r = run_json({"tune", in.string(), "--qp", "16", "--ratios", "1", "--metric", "msdm2,fmpd",
+                             "--json", "--best-effort", "--quiet"});
     ASSERT_TRUE(r.is_object()) << name;
     const json& c = r["candidates"][0];
     EXPECT_GT(c["jod_msdm2"].get<double>(), -0.1) << name << ": MSDM2 " << c["msdm2"];
@@ -229,8 +229,8 @@ TEST(AssetBits, SharedAssetsScoreInvisibleAtQp16AndTuneWithinBudget) {
   for (const char* name : {"Duck.glb", "Avocado.glb", "CesiumMan.glb", "BoxTextured.glb"}) {
     const fs::path path = jt::test::shared_dir() / "assets" / name;
     if (!fs::exists(path)) GTEST_SKIP() << path << " is absent";
-    const json copy = run_json(
-        {"tune", path.string(), "--qp", "16", "--ratios", "1", "--json", "--best-effort", "--quiet"});
+    const json copy = run_json({"tune", path.string(), "--qp", "16", "--ratios", "1", "--metric",
+                                "msdm2,fmpd", "--json", "--best-effort", "--quiet"});
     EXPECT_LE(copy["candidates"][0]["msdm2"].get<double>(), 0.05) << name;
     EXPECT_LE(copy["candidates"][0]["fmpd"].get<double>(), 0.005) << name;
     const jt::test::CliResult r = jt::test::run_jodtune({"tune", path.string(), "--json", "--quiet"});

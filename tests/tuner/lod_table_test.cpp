@@ -1,7 +1,11 @@
-// LOD swap distances: level 0 at 0, never decreasing, consistent with the model at the swap.
+// LOD swap distances: level 0 at 0, never decreasing, consistent with the model at the swap; each
+// the smallest distance at which its budget holds (a dense scan of distances for the geometric
+// model, the search's failing end for the rendered JOD); the rendered JOD at a swap is its budget.
 #include "tuner/lod_table.h"
 
 #include <gtest/gtest.h>
+
+#include <cmath>
 
 #include "tuner/demo_mesh.h"
 
@@ -15,6 +19,7 @@ TEST(LodTable, SwapDistancesAreMonotoneAndHoldTheBudget) {
   for (SwapCriterion criterion : {SwapCriterion::Cumulative, SwapCriterion::Step})
     for (std::optional<int> qp : {std::optional<int>(), std::optional<int>(11)}) {
       LodTableOptions o;
+      o.metric = MetricChoice::Both;
       o.criterion = criterion;
       o.qp = qp;
       const LodTable t = build_lod_table(mesh, o);
@@ -42,6 +47,7 @@ TEST(LodTable, QpAutoPicksAQpPerLevel) {
   DemoMeshOptions d;
   d.subdivisions = 4;
   LodTableOptions o;
+  o.metric = MetricChoice::Both;
   o.qp_auto = true;
   o.ratios = {1, 0.5, 0.25};
   const LodTable t = build_lod_table(make_demo_mesh(d), o);
@@ -54,10 +60,84 @@ TEST(LodTable, QpAutoPicksAQpPerLevel) {
   }
 }
 
+// The cumulative criterion's promise: level i swaps in at the SMALLEST distance where JOD(L0 -> Li)
+// >= -i*delta (step: JOD(L(i-1) -> Li) >= -delta). A distance that is too far would pass a check at the swap
+// alone, so every level's JOD is scanned over 400 distances below its swap: none of them may hold the budget,
+// unless the level is held back by the previous level's swap (distances never decrease).
+TEST(LodTable, GeometricSwapIsTheSmallestDistanceThatHoldsTheBudget) {
+  DemoMeshOptions d;
+  d.subdivisions = 4;
+  const Mesh mesh = make_demo_mesh(d);
+  for (SwapCriterion criterion : {SwapCriterion::Cumulative, SwapCriterion::Step})
+    for (std::optional<int> qp : {std::optional<int>(), std::optional<int>(11)}) {
+      LodTableOptions o;
+      o.metric = MetricChoice::Both;
+      o.criterion = criterion;
+      o.qp = qp;
+      const LodTable t = build_lod_table(mesh, o);
+      std::size_t checked = 0;
+      for (std::size_t i = 1; i < t.levels.size(); ++i) {
+        const LodRow& r = t.levels[i];
+        const retarget::CandidateKind kind = candidate_kind(r.faces, mesh.num_faces(), r.qp > 0);
+        auto jod_at = [&](double distance) {
+          return judge(r.metrics, kind, o.viewing.at_distance(distance, t.me), o.distance_model).jod;
+        };
+        ASSERT_GT(r.swap_distance, 0.0);
+        EXPECT_GE(jod_at(r.swap_distance), -r.budget - 1e-9) << "level " << i;
+        if (r.swap_distance <= t.levels[i - 1].swap_distance) continue;  // held back by the level before
+        const double from = r.swap_distance / 8.0;
+        for (int k = 0; k < 400; ++k) {
+          const double distance = from * std::pow(r.swap_distance * (1 - 1e-9) / from, k / 399.0);
+          EXPECT_LT(jod_at(distance), -r.budget) << "level " << i << " already holds its budget at "
+                                                 << distance << ", closer than its swap " << r.swap_distance;
+        }
+        ++checked;
+      }
+      EXPECT_GE(checked, 1u) << to_string(criterion) << " qp " << qp.value_or(0);
+    }
+}
+
+// The rendered JOD (the default): where a level swaps in, ColorVideoVDP on the level drawn at that
+// distance's screen size is within 30% of the level's budget i*delta; a little closer (the search's
+// precision) the budget fails; and the reported JOD is what a scorer built from scratch at that
+// distance gives.
+TEST(LodTable, RenderedSwapsLandOnTheirBudget) {
+  DemoMeshOptions d;
+  d.subdivisions = 4;
+  const Mesh mesh = make_demo_mesh(d);
+  LodTableOptions o;
+  ASSERT_EQ(o.metric, MetricChoice::Cvvdp);
+  o.rendered.views = 2;
+  o.ratios = {1, 0.25, 0.0625, 0.015625};
+  const LodTable t = build_lod_table(mesh, o);
+  const double nearest = o.viewing.resolve(t.me).distance(t.me, o.viewing.fov_deg, o.viewing.display_fov_deg);
+  const double precision = std::pow(kRenderedSwapGrowth, 1.0 / (1 << kRenderedSwapBisections));
+  auto rendered_jod = [&](const Mesh& level, double distance) {
+    RenderedOptions ro = o.rendered;
+    ro.viewing.visual_angle_deg = o.viewing.at_distance(distance, t.me).visual_angle_deg;
+    return RenderedScorer(mesh, ro).score_mesh(level).jod;
+  };
+  std::size_t checked = 0;
+  for (std::size_t i = 1; i < t.levels.size(); ++i) {
+    const LodRow& r = t.levels[i];
+    ASSERT_TRUE(r.jod_at_swap);
+    EXPECT_EQ(r.decided_by, "cvvdp");
+    EXPECT_TRUE(r.budget_reached) << "level " << i;
+    EXPECT_GE(*r.jod_at_swap, -r.budget) << "level " << i;
+    EXPECT_NEAR(rendered_jod(r.mesh, r.swap_distance), *r.jod_at_swap, 1e-9) << "level " << i;
+    const double start = std::max(nearest, t.levels[i - 1].swap_distance);
+    if (r.swap_distance <= start * (1 + 1e-12)) continue;  // holds where the search starts
+    EXPECT_NEAR(*r.jod_at_swap, -r.budget, 0.3 * r.budget) << "level " << i;
+    EXPECT_LT(rendered_jod(r.mesh, r.swap_distance / precision), -r.budget) << "level " << i;
+    ++checked;
+  }
+  EXPECT_GE(checked, 1u);
+}
+
 TEST(LodTable, BadOptions) {
   LodTableOptions o;
   o.threshold = 0.0;
-  EXPECT_THROW(build_lod_table(make_demo_mesh(), o), std::runtime_error);
+  EXPECT_THROW(build_lod_table(make_demo_mesh(), o), std::invalid_argument);
   EXPECT_THROW(parse_swap_criterion("linear"), std::runtime_error);
 }
 

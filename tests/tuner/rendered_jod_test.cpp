@@ -66,6 +66,7 @@ jt::tuner::TuneOptions small_tune() {
 TEST(RenderedTune, CheckAddsRenderedJodToChosenAndBaselines) {
   const jt::Mesh sphere = jt::make_icosphere(1.0, 3);
   jt::tuner::TuneOptions o = small_tune();
+  o.grid.metric = jt::tuner::MetricChoice::Both;  // --check is for a geometric choice
   o.check_rendered = true;
   const jt::tuner::TuneRun run = jt::tuner::tune(sphere, o);
   const jt::tuner::TuneResult& r = run.result;
@@ -80,7 +81,7 @@ TEST(RenderedTune, CheckAddsRenderedJodToChosenAndBaselines) {
 TEST(RenderedTune, MetricCvvdpDecidesOnAGeneratedMesh) {
   const jt::Mesh sphere = jt::make_icosphere(1.0, 3);
   jt::tuner::TuneOptions o = small_tune();
-  o.grid.metric = jt::tuner::MetricChoice::Cvvdp;
+  EXPECT_EQ(o.grid.metric, jt::tuner::MetricChoice::Cvvdp);  // the default
   const jt::tuner::TuneRun run = jt::tuner::tune(sphere, o);
   const jt::tuner::TuneResult& r = run.result;
   ASSERT_TRUE(r.chosen);

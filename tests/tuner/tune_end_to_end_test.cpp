@@ -18,8 +18,12 @@ Mesh demo(int subdivisions, std::uint32_t seed = 7) {
   return make_demo_mesh(o);
 }
 
-TuneOptions options(SearchMode mode, double threshold, ViewingSpec viewing = {}) {
+// The geometric metrics unless told otherwise: these tests are about the search and the JOD model,
+// and MSDM2/FMPD are the metrics whose values they check; the rendered default has tests of its own.
+TuneOptions options(SearchMode mode, double threshold, ViewingSpec viewing = {},
+                    MetricChoice metric = MetricChoice::Both) {
   TuneOptions o;
+  o.grid.metric = metric;
   o.search.mode = mode;
   o.search.threshold = threshold;
   o.viewing = viewing;
@@ -100,6 +104,37 @@ TEST(TuneEndToEnd, SmartAgreesWithExhaustive) {
         EXPECT_LT(smart.result.candidates.size(), full.result.candidates.size());
       }
     }
+}
+
+// The default (the rendered JOD decides): smart search picks the cheapest candidate that an
+// exhaustive rendering of the whole grid keeps within budget, scoring fewer candidates.
+TEST(TuneEndToEnd, RenderedDefaultSmartPicksTheExhaustivelyRenderedCheapest) {
+  ASSERT_EQ(TuneOptions{}.grid.metric, MetricChoice::Cvvdp);
+  const std::vector<Mesh> meshes = {demo(4), make_torus(1.0, 0.35, 64, 32)};
+  for (std::size_t m = 0; m < meshes.size(); ++m) {
+    TuneOptions exhaustive = options(SearchMode::Exhaustive, 1.0, {}, MetricChoice::Cvvdp);
+    exhaustive.rendered.views = 3;
+    const TuneRun full = tune(meshes[m], exhaustive);
+    for (const CandidateRecord& c : full.result.candidates) {
+      ASSERT_TRUE(c.rendered);
+      EXPECT_EQ(c.judgement.jod, c.rendered->jod);
+      EXPECT_EQ(c.judgement.decided_metric, "cvvdp");
+    }
+    for (double threshold : {0.5, 1.0, 2.0}) {
+      TuneOptions o = options(SearchMode::Smart, threshold, {}, MetricChoice::Cvvdp);
+      o.rendered.views = 3;
+      const TuneRun smart = tune(meshes[m], o);
+      const auto expected = cheapest_within(full.result, threshold);
+      ASSERT_EQ(smart.result.within_budget, expected.has_value())
+          << "mesh " << m << " threshold " << threshold;
+      if (!expected) continue;
+      const CandidateRecord& a = smart.result.candidates[*smart.result.chosen];
+      const CandidateRecord& b = full.result.candidates[*expected];
+      EXPECT_EQ(a.bytes, b.bytes) << "mesh " << m << " threshold " << threshold;
+      EXPECT_DOUBLE_EQ(a.judgement.jod, b.judgement.jod);
+      EXPECT_LT(smart.result.candidates.size(), full.result.candidates.size());
+    }
+  }
 }
 
 TEST(TuneEndToEnd, LargerDistanceNeverChoosesADearerCandidate) {

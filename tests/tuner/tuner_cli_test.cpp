@@ -43,8 +43,9 @@ TEST(TunerCli, ReportNumbersAreReproducedByJodtuneMetric) {
   test::TempDir dir;
   const fs::path mesh = write_demo(dir, "demo.obj", 4);
   const fs::path out = dir.file("chosen.glb"), report = dir.file("report.json");
-  const auto r = test::run_jodtune({"tune", mesh.string(), "--out", out.string(), "--report", report.string(),
-                                    "--csv", dir.file("c.csv").string(), "--quiet"});
+  const auto r =
+      test::run_jodtune({"tune", mesh.string(), "--metric", "msdm2,fmpd", "--out", out.string(), "--report",
+                         report.string(), "--csv", dir.file("c.csv").string(), "--quiet"});
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_TRUE(r.out.empty());  // --quiet
   const nlohmann::json j = read_json(report);

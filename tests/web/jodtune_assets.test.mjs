@@ -14,6 +14,10 @@ const tmp = fs.mkdtempSync(path.join(os.tmpdir(), 'jodtune-assets-test-'));
 test.after(() => fs.rmSync(tmp, { recursive: true, force: true }));
 
 const kMaxDiffering = 0.02;
+// `tune` at defaults may simplify: the rendered JOD keeps its pick within 1 JOD of the original at
+// the study's close view, and CesiumMan's ratio-0.5 pick moves 7% of three.js's pixels at this
+// size. Its bar catches gross losses (a missing, misplaced or untextured part), not visible ones.
+const kMaxDifferingTuned = 0.12;
 
 function requireTools() {
   const why = missingWebTools();
@@ -62,7 +66,8 @@ async function checkAsset(input, outDir, extra = []) {
   for (const f of copies)
     assert.ok(r.comparisons.some((c) => c.test === f && c.covered_pixels > 0), `${f} covers no pixel in any view`);
   for (const c of r.comparisons) {
-    assert.ok(c.differing_fraction <= kMaxDiffering,
+    const bar = c.test === copies[1] ? kMaxDifferingTuned : kMaxDiffering;
+    assert.ok(c.differing_fraction <= bar,
       `${c.test} view ${c.view}: ${(100 * c.differing_fraction).toFixed(2)}% of the pixels differ by more than 32/255`);
   }
   return r;
