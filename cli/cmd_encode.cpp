@@ -7,12 +7,12 @@
 #include <nlohmann/json.hpp>
 
 #include "cli/command_registry.h"
+#include "cli/tune_cli.h"
 #include "codecs/draco_codec.h"
 #include "core/file_bytes.h"
 #include "core/mesh_io.h"
 #include "tuner/asset_candidates.h"
 #include "tuner/asset_report.h"
-#include "tuner/tune_cli.h"
 #include "tuner/tune_input.h"
 
 namespace {
@@ -31,8 +31,8 @@ jt::tuner::AttributeRules rules_of(EncodeArgs& a) {
   rules.normal_auto = a.qn == "auto";
   rules.texcoord_auto = a.qt == "auto";
   rules.normal_error_deg = a.normal_error_deg;
-  if (!rules.normal_auto) a.options.qn = jt::tuner::parse_bits(a.qn, "--qn");
-  if (!rules.texcoord_auto) a.options.qt = jt::tuner::parse_bits(a.qt, "--qt");
+  if (!rules.normal_auto) a.options.qn = jt::cli::parse_bits(a.qn, "--qn");
+  if (!rules.texcoord_auto) a.options.qt = jt::cli::parse_bits(a.qt, "--qt");
   return rules;
 }
 

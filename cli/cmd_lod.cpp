@@ -5,12 +5,12 @@
 
 #include "cli/command_registry.h"
 #include "cli/json_commands.h"
+#include "cli/tune_cli.h"
 #include "core/file_bytes.h"
 #include "core/mesh_io.h"
 #include "tuner/candidate_grid.h"
 #include "tuner/html_report.h"
 #include "tuner/lod_table.h"
-#include "tuner/tune_cli.h"
 #include "tuner/tune_input.h"
 
 namespace {
@@ -24,9 +24,9 @@ struct LodArgs {
   std::string metric = jt::tuner::to_string(jt::tuner::kDefaultMetric);
   double threshold = 0.7;
   bool json = false, quiet = false;
-  jt::tuner::ViewingCli viewing;
-  jt::tuner::AppearanceCli appearance;
-  jt::tuner::RenderViewsCli rendered;
+  jt::cli::ViewingCli viewing;
+  jt::cli::AppearanceCli appearance;
+  jt::cli::RenderViewsCli rendered;
 };
 
 struct LodOutcome {
@@ -37,11 +37,11 @@ struct LodOutcome {
 
 // The table and the files it leaves (--out-dir, --report, --html), for the command and the Python module.
 LodOutcome build_and_write(const LodArgs& a) {
-  using namespace jt::tuner;
+  using namespace jt::cli;  // and, through it, jt::tuner
   if (!a.report.empty()) jt::check_output_path(a.report);
   if (!a.html.empty()) {
     jt::check_output_path(a.html);
-    three_dir();  // fail before the work when three.js is missing
+    check_html_tools();  // fail before the work when three.js is missing
   }
   if (!a.out_dir.empty()) jt::check_output_dir(a.out_dir);
   const TuneInput input = load_tune_input(a.mesh);
@@ -75,7 +75,7 @@ LodOutcome build_and_write(const LodArgs& a) {
 }
 
 int run_lod(const LodArgs& a) {
-  using namespace jt::tuner;
+  using namespace jt::cli;  // and, through it, jt::tuner
   const LodOutcome outcome = build_and_write(a);
   const LodTable& table = outcome.table;
   const LodTableOptions& o = outcome.options;

@@ -4,11 +4,11 @@
 #include <memory>
 
 #include "cli/command_registry.h"
+#include "cli/tune_cli.h"
 #include "core/file_bytes.h"
 #include "core/mesh_io.h"
 #include "tuner/html_report.h"
 #include "tuner/rd.h"
-#include "tuner/tune_cli.h"
 #include "tuner/tune_input.h"
 
 namespace {
@@ -18,17 +18,17 @@ struct RdArgs {
   std::string y = "jod";
   double threshold = 1.0;
   bool quiet = false;
-  jt::tuner::ViewingCli viewing;
-  jt::tuner::GridCli grid;
-  jt::tuner::AppearanceCli appearance;
-  jt::tuner::RenderViewsCli rendered;
+  jt::cli::ViewingCli viewing;
+  jt::cli::GridCli grid;
+  jt::cli::AppearanceCli appearance;
+  jt::cli::RenderViewsCli rendered;
 };
 
 int run_rd(const RdArgs& a) {
-  using namespace jt::tuner;
+  using namespace jt::cli;  // and, through it, jt::tuner
   for (const std::string* path : {&a.csv, &a.svg, &a.html})
     if (!path->empty()) jt::check_output_path(*path);
-  if (!a.html.empty()) three_dir();  // fail before the work when three.js is missing
+  if (!a.html.empty()) check_html_tools();  // fail before the work when three.js is missing
   const TuneInput input = load_tune_input(a.mesh);
   const jt::LoadedMesh& loaded = input.loaded;
   RdOptions o;

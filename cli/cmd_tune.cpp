@@ -5,13 +5,13 @@
 
 #include "cli/command_registry.h"
 #include "cli/json_commands.h"
+#include "cli/tune_cli.h"
 #include "core/file_bytes.h"
 #include "core/mesh_io.h"
 #include "tuner/asset_report.h"
 #include "tuner/html_report.h"
 #include "tuner/report.h"
 #include "tuner/tune.h"
-#include "tuner/tune_cli.h"
 #include "tuner/tune_input.h"
 #include "tuner/tune_output.h"
 
@@ -20,7 +20,7 @@ namespace {
 struct TuneArgs {
   std::string mesh, out, report, csv, html;
   bool best_effort = false, quiet = false, json = false;
-  jt::tuner::TuneRunCli run;
+  jt::cli::TuneRunCli run;
 };
 
 struct TuneOutcome {
@@ -32,11 +32,11 @@ struct TuneOutcome {
 // The tuning itself and the files it leaves (--out, --report, --csv, --html), for the command and for the
 // Python module alike.
 TuneOutcome tune_and_write(const TuneArgs& a, bool show_progress) {
-  using namespace jt::tuner;
+  using namespace jt::cli;  // and, through it, jt::tuner
   // Every output is checked before the search, which can take seconds to minutes.
   for (const std::string* path : {&a.out, &a.report, &a.csv, &a.html})
     if (!path->empty()) jt::check_output_path(*path);
-  if (!a.html.empty()) three_dir();  // fail before the work when three.js is missing
+  if (!a.html.empty()) check_html_tools();  // fail before the work when three.js is missing
   const TuneInput input = load_tune_input(a.mesh);
   const jt::LoadedMesh& loaded = input.loaded;
   if (!a.out.empty()) check_output_kind(input, a.out);

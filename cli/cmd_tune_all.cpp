@@ -5,9 +5,9 @@
 #include <memory>
 
 #include "cli/command_registry.h"
+#include "cli/tune_cli.h"
 #include "core/file_bytes.h"
 #include "tuner/batch.h"
-#include "tuner/tune_cli.h"
 
 namespace {
 
@@ -15,11 +15,11 @@ struct TuneAllArgs {
   std::string dir, out_dir;
   unsigned jobs = 1;
   bool quiet = false;
-  jt::tuner::BatchCli batch;
+  jt::cli::BatchCli batch;
 };
 
 int run_tune_all(const TuneAllArgs& a) {
-  using namespace jt::tuner;
+  using namespace jt::cli;  // and, through it, jt::tuner
   jt::check_output_dir(a.out_dir);
   const BatchOptions o = a.batch.options(a.out_dir, a.jobs);
   std::size_t failed = 0, done = 0;

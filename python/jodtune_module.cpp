@@ -18,7 +18,7 @@
 #include "core/mesh_io.h"
 #include "core/mesh_readers.h"
 #include "tuner/batch.h"
-#include "tuner/tune_cli.h"
+#include "cli/tune_cli.h"
 
 namespace py = pybind11;
 
@@ -204,7 +204,7 @@ py::object metric_arrays(const Positions& V_ref, const py::array& F_ref, const P
 // tune-all's per-mesh options (BatchCli) from keywords.
 jt::tuner::BatchOptions batch_options(const std::string& out_dir, const py::kwargs& options) {
   CLI::App app{"jodtune tune-all"};
-  jt::tuner::BatchCli cli;
+  jt::cli::BatchCli cli;
   cli.add(app);
   std::vector<std::string> args;
   append_options(app, options, args);

@@ -42,7 +42,7 @@ AttributeChoice texcoord_choice(const GltfAsset& asset, const AssetPrimitive& p,
   const double range = codecs::uv_range(a);
   if (!rules.texcoord_auto) {
     c.bits = forced.qt;
-    c.rule = "--qt " + std::to_string(forced.qt);
+    c.rule = "given: " + std::to_string(forced.qt) + " bits";
   } else if (texels > 0) {
     c.bits = codecs::texcoord_bits_for(range, texels);
     c.rule = "half a texel: uv range " + number(range) + " on " + number(texels) + " texels";
@@ -88,7 +88,7 @@ std::vector<PrimitivePlan> plan_attribute_bits(const GltfAsset& asset,
         } else {
           c.bits = forced.qn;
           c.max_error = codecs::octahedral_error_deg(a, forced.qn);
-          c.rule = "--qn " + std::to_string(forced.qn);
+          c.rule = "given: " + std::to_string(forced.qn) + " bits";
         }
         c.unit = "degrees";
       } else if (starts_with(a.semantic, "COLOR_")) {

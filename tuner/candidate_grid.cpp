@@ -123,7 +123,7 @@ CandidateGrid::CandidateGrid(std::unique_ptr<CandidateSource> source, const Mesh
   start = std::chrono::steady_clock::now();
   scorer_ = std::make_unique<ReferenceScorer>(original, options_.metric, options_.shading);
   if (options_.metric == MetricChoice::Cvvdp && !options_.rendered)
-    throw std::logic_error("--metric cvvdp needs the rendered scorer's options");
+    throw std::logic_error("the cvvdp metric needs GridOptions::rendered");
   if (options_.rendered) {
     // Assets are drawn with their materials from the primitives as read; bare meshes in grey.
     const std::shared_ptr<const GltfAsset> asset = source_->gltf_asset();

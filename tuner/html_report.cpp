@@ -179,7 +179,7 @@ std::string three_dir() {
   for (const char* f :
        {"/build/three.core.js", "/build/three.module.js", "/examples/jsm/loaders/GLTFLoader.js"})
     if (!std::filesystem::is_regular_file(dir + f))
-      throw std::runtime_error("--html: three.js not found (" + dir + f +
+      throw std::runtime_error("three.js not found (" + dir + f +
                                " is missing); run tools/web/install.sh or set JODTUNE_THREE_DIR");
   return dir;
 }

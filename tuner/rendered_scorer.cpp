@@ -16,7 +16,7 @@ double seconds_since(std::chrono::steady_clock::time_point start) {
 void check_options(const RenderedOptions& o) {
   const int max_views = static_cast<int>(render::view_directions().size());
   if (o.views < 1 || o.views > max_views)
-    throw std::invalid_argument("--views must be in 1.." + std::to_string(max_views) + ", got " +
+    throw std::invalid_argument("rendered JOD: views must be in 1.." + std::to_string(max_views) + ", got " +
                                 std::to_string(o.views));
   if (!(o.viewing.visual_angle_deg > 0 && o.viewing.visual_angle_deg < 170))
     throw std::invalid_argument("rendered JOD: visual angle must be in (0, 170) degrees, got " +

@@ -68,7 +68,7 @@ bool appearance_within(double appearance, const std::optional<double>& threshold
 void check_appearance_threshold(const std::optional<double>& threshold,
                                 const std::optional<metric::Shading>& shading) {
   if (!threshold) return;
-  if (!shading) throw std::runtime_error("--appearance-threshold needs --shading flat|phong");
+  if (!shading) throw std::runtime_error("an appearance threshold needs a shading (flat or phong)");
   if (!std::isfinite(*threshold) || *threshold < 0.0)
     throw std::runtime_error("appearance threshold must be a finite number >= 0, got " +
                              std::to_string(*threshold));

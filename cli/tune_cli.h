@@ -1,5 +1,7 @@
 // Options shared by `jodtune tune`, `rd`, `lod` and `tune-all`, and their conversion to the tuner's
-// option structs. Header-only because only the CLI (which links CLI11) includes it.
+// option structs. Header-only; the command-line program and the Python module (which parses the
+// same flags) include it, and nothing below cli/ knows a flag. Defaults come from the library's
+// option structs, so --help shows the values the library uses.
 #pragma once
 
 #include <unistd.h>
@@ -11,10 +13,14 @@
 
 #include "tuner/batch.h"
 #include "tuner/candidate_grid.h"
+#include "tuner/html_report.h"
 #include "tuner/search.h"
 #include "tuner/tune.h"
 
-namespace jt::tuner {
+namespace jt::cli {
+
+// The option structs these fill in are the tuner's.
+using namespace ::jt::tuner;
 
 struct ViewingCli {
   std::optional<double> distance, screen_fraction, visual_angle;
@@ -167,6 +173,8 @@ struct AppearanceCli {
     app.add_option("--appearance-threshold", threshold, threshold_help + " (needs --shading)");
   }
   std::optional<metric::Shading> shading_choice() const {
+    if (threshold && shading.empty())
+      throw std::runtime_error("--appearance-threshold needs --shading flat|phong");
     std::optional<metric::Shading> s;
     if (!shading.empty()) s = metric::parse_shading(shading);
     check_appearance_threshold(threshold, s);
@@ -188,6 +196,10 @@ struct RenderViewsCli {
         ->capture_default_str();
   }
   RenderedOptions options() const {
+    const int most = static_cast<int>(render::view_directions().size());
+    if (views < 1 || views > most)
+      throw std::runtime_error("--views must be in 1.." + std::to_string(most) + ", got " +
+                               std::to_string(views));
     RenderedOptions o;
     o.viewing.display = render::display_by_name(display);
     o.views = views;
@@ -284,6 +296,15 @@ struct BatchCli {
   }
 };
 
+// --html needs three.js to inline: checked before the work, so a missing one fails at once.
+inline void check_html_tools() {
+  try {
+    three_dir();
+  } catch (const std::exception& e) {
+    throw std::runtime_error(std::string("--html: ") + e.what());
+  }
+}
+
 // A single progress line on stderr, rewritten in place; only on a terminal.
 inline std::function<void(std::size_t, std::size_t)> terminal_progress(const std::string& label, bool quiet) {
   if (quiet || !::isatty(2)) return nullptr;
@@ -293,4 +314,4 @@ inline std::function<void(std::size_t, std::size_t)> terminal_progress(const std
   };
 }
 
-}  // namespace jt::tuner
+}  // namespace jt::cli
