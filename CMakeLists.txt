@@ -27,6 +27,7 @@ find_package(Threads REQUIRED)
 include(cmake/JodtuneModule.cmake)
 
 # Dependencies point one way: tuner -> lod/codecs/metric/render/retarget -> core.
+# metric/CMakeLists.txt adds the method folders (one library each) and the catalog.
 add_subdirectory(core)
 add_subdirectory(metric)
 add_subdirectory(metric/cvvdp)
@@ -34,12 +35,14 @@ add_subdirectory(render)
 add_subdirectory(codecs)
 add_subdirectory(lod)
 add_subdirectory(retarget)
+add_subdirectory(retarget/study)
 add_subdirectory(tuner)
 
 # The project's code as one library target, for the program, the tests and the examples.
 add_library(jodtune_lib INTERFACE)
 target_link_libraries(jodtune_lib INTERFACE jodtune_tuner jodtune_lod jodtune_codecs
-                                            jodtune_metric jodtune_cvvdp jodtune_render jodtune_retarget
+                                            jodtune_metric_local jodtune_metric_catalog jodtune_cvvdp
+                                            jodtune_render jodtune_retarget_study jodtune_retarget
                                             jodtune_core)
 
 add_subdirectory(cli)

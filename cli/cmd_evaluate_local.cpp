@@ -1,11 +1,8 @@
 // jodtune evaluate-local REF TEST --probabilities P.txt --attribute NAME[,NAME...] [--difference
 // simple,normalized] [--scale 0,1,2] [--threshold 0.25] [--roc-points N] [--json]: how well local
 // distortion maps predict where observers saw artifacts (Guo et al. 2015 section 5.1): ROC curve and
-// AUC of each map against vertices marked by at least `threshold` of the observers.
-#include <cerrno>
-#include <cmath>
-#include <cstdlib>
-#include <fstream>
+// AUC of each map against vertices marked by at least `threshold` of the observers
+// (retarget/study/local_evaluation.h). Flag checks and printing here.
 #include <iostream>
 #include <memory>
 #include <nlohmann/json.hpp>
@@ -18,8 +15,8 @@
 #include "cli/command_registry.h"
 #include "core/mesh_io.h"
 #include "metric/catalog.h"
-#include "metric/local_map_named.h"
-#include "retarget/statistics.h"
+#include "metric/local/local_map_named.h"
+#include "retarget/study/local_evaluation.h"
 
 namespace {
 
@@ -40,61 +37,11 @@ std::vector<std::string> split_list(const std::string& list, const char* option)
   return items;
 }
 
-// One probability per line (blank lines skipped), each in [0, 1], exactly one per test vertex.
-std::vector<double> read_probabilities(const std::string& path, std::size_t expected) {
-  std::ifstream in(path);
-  if (!in) throw std::runtime_error(path + ": cannot open the probabilities file");
-  std::vector<double> values;
-  std::string line;
-  std::size_t line_number = 0;
-  while (std::getline(in, line)) {
-    ++line_number;
-    const std::size_t first = line.find_first_not_of(" \t\r");
-    if (first == std::string::npos) continue;
-    const char* begin = line.c_str() + first;
-    char* end = nullptr;
-    errno = 0;
-    const double v = std::strtod(begin, &end);
-    const bool trailing_space_only =
-        end != begin && std::string(end).find_first_not_of(" \t\r") == std::string::npos;
-    if (end == begin || !trailing_space_only || errno == ERANGE || !std::isfinite(v))
-      throw std::runtime_error(path + ":" + std::to_string(line_number) + ": not a number: '" +
-                               line.substr(first) + "'");
-    if (v < 0.0 || v > 1.0)
-      throw std::runtime_error(path + ":" + std::to_string(line_number) + ": probability " +
-                               line.substr(first) + " is outside [0, 1]");
-    values.push_back(v);
-    if (values.size() > expected) break;  // enough to know the count is wrong
-  }
-  if (values.size() != expected)
-    throw std::runtime_error(path + ": " + (values.size() > expected ? "more than " : "") +
-                             std::to_string(values.size()) + " probabilities for " +
-                             std::to_string(expected) + " test-mesh vertices");
-  return values;
-}
-
 struct Evaluated {
   std::string name, difference;
   int scale;
   jt::retarget::Roc roc;
 };
-
-// Every k-th point and the last, so a large mesh's curve stays readable; the AUC is the full one's.
-nlohmann::json roc_json(const jt::retarget::Roc& roc, std::size_t max_points) {
-  nlohmann::json points = nlohmann::json::array();
-  const std::size_t n = roc.points.size();
-  const std::size_t step =
-      max_points == 0 || n <= max_points ? 1 : (n - 1 + max_points - 2) / (max_points - 1);
-  for (std::size_t i = 0; i < n; i += step) {
-    const auto& p = roc.points[i];
-    points.push_back({{"threshold", p.threshold}, {"fpr", p.fpr}, {"tpr", p.tpr}});
-  }
-  if (n && (n - 1) % step != 0) {
-    const auto& p = roc.points.back();
-    points.push_back({{"threshold", p.threshold}, {"fpr", p.fpr}, {"tpr", p.tpr}});
-  }
-  return points;
-}
 
 int run(const EvaluateLocalOptions& o) {
   if (o.reference.empty() || o.test.empty()) throw std::invalid_argument("REF and TEST are required");
@@ -128,15 +75,9 @@ int run(const EvaluateLocalOptions& o) {
   auto [loaded_reference, loaded_test] = jt::load_mesh_pair(o.reference, o.test);
   const jt::Mesh reference = std::move(loaded_reference.mesh);
   const jt::Mesh test = std::move(loaded_test.mesh);
-  const std::vector<double> probabilities = read_probabilities(o.probabilities, test.num_vertices());
-  std::vector<bool> positive(probabilities.size());
-  std::size_t positives = 0;
-  for (std::size_t v = 0; v < probabilities.size(); ++v)
-    positives += (positive[v] = probabilities[v] >= o.threshold);
-  if (positives == 0 || positives == positive.size())
-    throw std::invalid_argument(o.probabilities + ": " + (positives ? "every" : "no") +
-                                " vertex has a probability >= " + std::to_string(o.threshold) +
-                                ", so a ROC curve is undefined");
+  const jt::retarget::MarkedVertices marked = jt::retarget::mark_distorted(
+      jt::retarget::read_vertex_probabilities(o.probabilities, test.num_vertices()), o.threshold,
+      o.probabilities);
 
   jt::metric::NamedMaps maps(reference, test);
   std::vector<Evaluated> results;
@@ -146,11 +87,8 @@ int run(const EvaluateLocalOptions& o) {
       // A metric's map is already a difference of its own features: only the averaging applies.
       if (is_metric && difference == jt::metric::AttributeDifference::normalized) continue;
       for (const int scale : scales) {
-        std::vector<double> values = maps.map(name, difference, scale);
-        for (double v : values)
-          if (!std::isfinite(v)) throw std::runtime_error(name + ": the map has a non-finite value");
         results.push_back({name, is_metric ? "none" : jt::metric::difference_name(difference), scale,
-                           jt::retarget::roc_curve(values, positive)});
+                           jt::retarget::map_roc(name, maps.map(name, difference, scale), marked)});
       }
     }
   }
@@ -162,18 +100,18 @@ int run(const EvaluateLocalOptions& o) {
                       {"difference", e.difference},
                       {"scale", e.scale},
                       {"auc", e.roc.auc},
-                      {"roc", roc_json(e.roc, o.roc_points)}});
+                      {"roc", jt::retarget::roc_points_json(e.roc, o.roc_points)}});
     nlohmann::json j{{"reference", o.reference},
                      {"test", o.test},
                      {"probabilities", o.probabilities},
                      {"threshold", o.threshold},
                      {"vertices", test.num_vertices()},
-                     {"positives", positives},
+                     {"positives", marked.count},
                      {"maps", list}};
     std::cout << j.dump() << "\n";
     return 0;
   }
-  std::cout << positives << " of " << test.num_vertices()
+  std::cout << marked.count << " of " << test.num_vertices()
             << " vertices marked (probability >= " << o.threshold << ")\n";
   for (const Evaluated& e : results)
     std::cout << e.name << " (" << e.difference << ", scale " << e.scale << "): AUC " << e.roc.auc << "\n";

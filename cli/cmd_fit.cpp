@@ -1,5 +1,6 @@
 // `jodtune fit`: fits the metric -> JOD retargeting model, either the shipped Geo-metric procedure
 // (--geometric, which --emit-cpp turns into retarget/fitted_params.cpp) or on anyone's CSV (--data).
+// The fits and their JSON are retarget/study's; flag checks and the text table are here.
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -10,7 +11,8 @@
 
 #include "cli/command_registry.h"
 #include "core/file_bytes.h"
-#include "retarget/table_fit.h"
+#include "retarget/study/table_fit.h"
+#include "retarget/study/table_fit_json.h"
 
 namespace {
 
@@ -56,33 +58,8 @@ int run_fit(const FitArgs& args) {
 
   const double nan = std::numeric_limits<double>::quiet_NaN();
   if (args.json) {
-    nlohmann::ordered_json out, list = nlohmann::ordered_json::array();
-    for (const auto& g : fits) {
-      const auto& p = g.params;
-      nlohmann::ordered_json by = nlohmann::ordered_json::object();
-      for (const auto& [col, value] : g.key) by[col] = value;
-      const bool far = g.n_far > 0;
-      list.push_back({{"metric", p.metric},
-                      {"type", p.type},
-                      {"by", by},
-                      {"a", p.a},
-                      {"b", p.b},
-                      {"c", g.has_c ? p.c : nan},
-                      {"n", p.n},
-                      {"rmse", p.rmse},
-                      {"pearson", g.pearson},
-                      {"spearman", g.spearman},
-                      {"kendall", g.kendall},
-                      {"cv_rmse", g.cv_rmse},
-                      {"n_far", g.n_far},
-                      {"far_rmse_paper", far ? g.far_rmse_paper : nan},
-                      {"far_rmse_fitted", far ? g.far_rmse_fitted : nan},
-                      {"x_min", p.x_min},
-                      {"x_max", p.x_max},
-                      {"min_jod", p.min_jod},
-                      {"converged", g.converged}});
-    }
-    out["fits"] = list;
+    nlohmann::ordered_json out;
+    out["fits"] = jt::retarget::fits_json(fits);
     std::cout << out.dump(2) << "\n";
     return 0;
   }

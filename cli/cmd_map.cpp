@@ -15,8 +15,8 @@
 #include "cli/command_registry.h"
 #include "core/mesh_io.h"
 #include "core/mesh_writers.h"
-#include "metric/distortion_colormap.h"
-#include "metric/local_map_named.h"
+#include "metric/geometry/distortion_colormap.h"
+#include "metric/local/local_map_named.h"
 
 namespace {
 

@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "cli/command_registry.h"
+#include "cli/flag_value.h"
 #include "cli/json_commands.h"
 #include "core/file_bytes.h"
 #include "core/gltf_asset.h"
@@ -23,7 +24,7 @@
 #include "metric/catalog.h"
 #include "metric/cvvdp/cvvdp.h"
 #include "metric/cvvdp/image_file.h"
-#include "metric/distortion_colormap.h"
+#include "metric/geometry/distortion_colormap.h"
 #include "render/scene.h"
 #include "tuner/rendered_scorer.h"
 
@@ -211,8 +212,9 @@ struct MeshOutcome {
 // arrays the Python module passes.
 MeshOutcome score_pair(const jt::Mesh& reference, const jt::Mesh& test, const MetricOptions& o,
                        std::chrono::steady_clock::time_point start) {
-  const std::vector<const MetricInfo*> chosen =
-      jt::metric::parse_metric_list(o.metrics.empty() ? std::string("msdm2") : o.metrics);
+  const std::vector<const MetricInfo*> chosen = jt::cli::parse_flag_value("--metric", [&] {
+    return jt::metric::parse_metric_list(o.metrics.empty() ? std::string("msdm2") : o.metrics);
+  });
   jt::metric::MetricRequest request;
   request.want_map = !o.map_path.empty();
   request.appearance.shading = jt::metric::parse_shading(o.shading);

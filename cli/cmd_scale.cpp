@@ -6,7 +6,7 @@
 #include <nlohmann/json.hpp>
 
 #include "cli/command_registry.h"
-#include "retarget/jod_scaling.h"
+#include "retarget/study/jod_scaling.h"
 
 namespace {
 

@@ -7,7 +7,7 @@
 #include <stdexcept>
 
 #include "cli/command_registry.h"
-#include "retarget/table_stats.h"
+#include "retarget/study/table_stats.h"
 
 namespace {
 

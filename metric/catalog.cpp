@@ -2,14 +2,14 @@
 
 #include <algorithm>
 
-#include "metric/fmpd.h"
-#include "metric/geometric_laplacian.h"
-#include "metric/hausdorff.h"
-#include "metric/msdm.h"
-#include "metric/msdm2.h"
-#include "metric/strain_field.h"
-#include "metric/vertex_rms.h"
-#include "metric/wpm_roughness.h"
+#include "metric/classic/geometric_laplacian.h"
+#include "metric/classic/hausdorff.h"
+#include "metric/classic/msdm.h"
+#include "metric/classic/strain_field.h"
+#include "metric/classic/vertex_rms.h"
+#include "metric/classic/wpm_roughness.h"
+#include "metric/fmpd/fmpd.h"
+#include "metric/msdm2/msdm2.h"
 
 namespace jt::metric {
 namespace {
@@ -240,16 +240,16 @@ std::vector<const MetricInfo*> parse_metric_list(const std::string& list) {
     } else if (item == "dame") {
       // Named by issue #8, but its definition could not be obtained here: refuse rather than guess.
       throw std::invalid_argument(
-          "--metric dame: not implemented: the published definition of DAME (Vasa & Rus 2012: per-edge "
+          "dame: not implemented: the published definition of DAME (Vasa & Rus 2012: per-edge "
           "dihedral-angle error with masking and visibility terms and their constants) was not available to "
           "this project, and a guessed formula would not be DAME");
     } else if (const MetricInfo* info = find_metric(item)) {
       add(info);
     } else {
-      throw std::invalid_argument("--metric: unknown metric '" + item + "' (" + metric_names() + ", all)");
+      throw std::invalid_argument("unknown metric '" + item + "' (" + metric_names() + ", all)");
     }
   }
-  if (chosen.empty()) throw std::invalid_argument("--metric: no metric given");
+  if (chosen.empty()) throw std::invalid_argument("no metric given");
   return chosen;
 }
 

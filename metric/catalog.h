@@ -13,8 +13,8 @@
 #include <vector>
 
 #include "core/mesh.h"
-#include "metric/appearance.h"
-#include "metric/hausdorff.h"
+#include "metric/appearance/appearance.h"
+#include "metric/classic/hausdorff.h"
 
 namespace jt::metric {
 

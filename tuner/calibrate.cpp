@@ -7,8 +7,8 @@
 #include <stdexcept>
 
 #include "core/file_bytes.h"
-#include "retarget/power_fit.h"
-#include "retarget/statistics.h"
+#include "retarget/study/power_fit.h"
+#include "retarget/study/statistics.h"
 #include "tuner/tune_input.h"
 #include "tuner/viewing_spec.h"
 

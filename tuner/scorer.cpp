@@ -3,9 +3,9 @@
 #include <cmath>
 #include <stdexcept>
 
-#include "metric/appearance.h"
-#include "metric/fmpd.h"
-#include "metric/msdm2.h"
+#include "metric/appearance/appearance.h"
+#include "metric/fmpd/fmpd.h"
+#include "metric/msdm2/msdm2.h"
 
 namespace jt::tuner {
 

@@ -9,7 +9,7 @@
 #include <vector>
 
 #include "core/mesh.h"
-#include "metric/appearance_shading.h"
+#include "metric/appearance/appearance_shading.h"
 #include "retarget/model.h"
 
 namespace jt::metric {

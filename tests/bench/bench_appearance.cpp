@@ -8,7 +8,7 @@
 
 #include "core/mesh_io.h"
 #include "core/primitives.h"
-#include "metric/appearance.h"
+#include "metric/appearance/appearance.h"
 #include "support/test_support.h"
 
 namespace {

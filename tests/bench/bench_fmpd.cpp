@@ -10,7 +10,7 @@
 #include <string>
 
 #include "core/mesh_io.h"
-#include "metric/fmpd.h"
+#include "metric/fmpd/fmpd.h"
 #include "support/test_support.h"
 
 namespace {

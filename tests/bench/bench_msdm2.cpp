@@ -4,8 +4,8 @@
 
 #include "core/mesh_io.h"
 #include "core/process_memory.h"
-#include "metric/curvature_tensor.h"
-#include "metric/msdm2.h"
+#include "metric/geometry/curvature_tensor.h"
+#include "metric/msdm2/msdm2.h"
 #include "support/test_support.h"
 
 namespace {

@@ -4,10 +4,10 @@
 #include <cmath>
 #include <random>
 
-#include "retarget/jod_scaling.h"
 #include "retarget/model.h"
-#include "retarget/power_fit.h"
-#include "retarget/statistics.h"
+#include "retarget/study/jod_scaling.h"
+#include "retarget/study/power_fit.h"
+#include "retarget/study/statistics.h"
 
 namespace rt = jt::retarget;
 

@@ -4,8 +4,8 @@
 #include <cmath>
 #include <stdexcept>
 
-#include "metric/appearance_directional.h"
-#include "metric/lebedev.h"
+#include "metric/appearance/appearance_directional.h"
+#include "metric/appearance/lebedev.h"
 
 namespace {
 

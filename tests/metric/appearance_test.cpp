@@ -1,4 +1,4 @@
-#include "metric/appearance.h"
+#include "metric/appearance/appearance.h"
 
 #include <gtest/gtest.h>
 
@@ -11,9 +11,9 @@
 #include <vector>
 
 #include "core/primitives.h"
-#include "metric/appearance_directional.h"
-#include "metric/appearance_shading.h"
-#include "metric/appearance_surface.h"
+#include "metric/appearance/appearance_directional.h"
+#include "metric/appearance/appearance_shading.h"
+#include "metric/appearance/appearance_surface.h"
 
 namespace {
 

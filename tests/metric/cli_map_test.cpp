@@ -12,7 +12,7 @@
 
 #include "core/mesh_io.h"
 #include "core/primitives.h"
-#include "metric/local_map_named.h"
+#include "metric/local/local_map_named.h"
 #include "support/test_support.h"
 
 namespace jt::metric {

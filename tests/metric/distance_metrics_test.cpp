@@ -8,9 +8,9 @@
 #include "core/mesh_io.h"
 #include "core/primitives.h"
 #include "metric/catalog.h"
-#include "metric/hausdorff.h"
-#include "metric/surface_sampling.h"
-#include "metric/vertex_rms.h"
+#include "metric/classic/hausdorff.h"
+#include "metric/classic/surface_sampling.h"
+#include "metric/classic/vertex_rms.h"
 #include "support/test_support.h"
 
 namespace {

@@ -6,7 +6,7 @@
 
 #include "core/mesh_io.h"
 #include "core/primitives.h"
-#include "metric/fmpd.h"
+#include "metric/fmpd/fmpd.h"
 #include "support/test_support.h"
 
 namespace jt::metric {

@@ -5,9 +5,9 @@
 #include <numeric>
 
 #include "core/primitives.h"
-#include "metric/cotan_laplacian.h"
-#include "metric/fmpd_corners.h"
-#include "metric/gaussian_curvature.h"
+#include "metric/geometry/corner_geometry.h"
+#include "metric/geometry/cotan_laplacian.h"
+#include "metric/geometry/gaussian_curvature.h"
 
 namespace jt::metric {
 namespace {

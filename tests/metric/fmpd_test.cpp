@@ -1,6 +1,6 @@
 // FMPD on generated meshes: identity, scale invariance, growth with noise, masking, local map and
 // concurrent use of one reference.
-#include "metric/fmpd.h"
+#include "metric/fmpd/fmpd.h"
 
 #include <gtest/gtest.h>
 #include <tbb/parallel_for.h>
@@ -9,7 +9,7 @@
 #include <random>
 
 #include "core/primitives.h"
-#include "metric/fmpd_masking.h"
+#include "metric/fmpd/fmpd_masking.h"
 #include "support/test_support.h"
 
 namespace jt::metric {

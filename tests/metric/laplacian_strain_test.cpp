@@ -7,8 +7,8 @@
 #include <vector>
 
 #include "core/primitives.h"
-#include "metric/geometric_laplacian.h"
-#include "metric/strain_field.h"
+#include "metric/classic/geometric_laplacian.h"
+#include "metric/classic/strain_field.h"
 #include "support/test_support.h"
 
 namespace {

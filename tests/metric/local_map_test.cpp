@@ -1,6 +1,6 @@
 // The local distortion maps of Guo et al. 2015: attributes on analytic surfaces, eq. 3's averaging,
 // and maps that vanish on identical meshes and peak where the test mesh was displaced.
-#include "metric/local_map.h"
+#include "metric/local/local_map.h"
 
 #include <gtest/gtest.h>
 
@@ -9,10 +9,10 @@
 #include <stdexcept>
 
 #include "core/primitives.h"
-#include "metric/local_attributes.h"
-#include "metric/local_map_average.h"
-#include "metric/local_map_named.h"
-#include "retarget/statistics.h"
+#include "metric/local/local_attributes.h"
+#include "metric/local/local_map_average.h"
+#include "metric/local/local_map_named.h"
+#include "retarget/study/statistics.h"
 #include "support/test_support.h"
 
 namespace jt::metric {

@@ -11,7 +11,7 @@
 #include "core/manifold_split.h"
 #include "core/mesh_io.h"
 #include "core/primitives.h"
-#include "metric/mesh_graph.h"
+#include "metric/geometry/mesh_graph.h"
 #include "support/test_support.h"
 
 namespace {

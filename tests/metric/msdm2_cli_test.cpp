@@ -7,8 +7,8 @@
 
 #include "core/mesh_io.h"
 #include "core/primitives.h"
-#include "metric/distortion_colormap.h"
-#include "metric/msdm2.h"
+#include "metric/geometry/distortion_colormap.h"
+#include "metric/msdm2/msdm2.h"
 #include "support/test_support.h"
 
 namespace {

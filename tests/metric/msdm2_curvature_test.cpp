@@ -4,8 +4,8 @@
 #include <limits>
 
 #include "core/primitives.h"
-#include "metric/curvature_tensor.h"
-#include "metric/mesh_graph.h"
+#include "metric/geometry/curvature_tensor.h"
+#include "metric/geometry/mesh_graph.h"
 
 namespace {
 

@@ -1,7 +1,7 @@
 // gaussian_exp replaces libm's exp in MSDM2's Gaussian weights, so its accuracy bounds how far the
 // metric's values move: it must stay within 1e-15 relative of the exact exponential everywhere the
 // weights can land, and keep the exact values the sums rely on.
-#include "metric/msdm2_exp.h"
+#include "metric/msdm2/msdm2_exp.h"
 
 #include <gtest/gtest.h>
 

@@ -9,7 +9,7 @@
 
 #include "codecs/draco_codec.h"
 #include "core/mesh_io.h"
-#include "metric/msdm2.h"
+#include "metric/msdm2/msdm2.h"
 #include "support/test_support.h"
 
 namespace {

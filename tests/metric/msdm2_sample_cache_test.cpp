@@ -1,13 +1,13 @@
 // Msdm2SampleCache must not change any value: the ref -> test direction with the cached reference
 // side is bit-identical to the one that walks the neighbourhoods again.
-#include "metric/msdm2_sample_cache.h"
+#include "metric/msdm2/msdm2_sample_cache.h"
 
 #include <gtest/gtest.h>
 
 #include <random>
 
 #include "core/primitives.h"
-#include "metric/msdm2.h"
+#include "metric/msdm2/msdm2.h"
 #include "support/test_support.h"
 
 namespace {

@@ -1,4 +1,4 @@
-#include "metric/msdm2.h"
+#include "metric/msdm2/msdm2.h"
 
 #include <gtest/gtest.h>
 

@@ -1,4 +1,4 @@
-#include "metric/msdm.h"
+#include "metric/classic/msdm.h"
 
 #include <gtest/gtest.h>
 

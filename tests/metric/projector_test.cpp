@@ -5,7 +5,7 @@
 #include <vector>
 
 #include "core/primitives.h"
-#include "metric/surface_projector.h"
+#include "metric/geometry/surface_projector.h"
 
 namespace {
 

@@ -1,6 +1,6 @@
 // The closed-form 3×3 eigenvalues against Eigen's iterative solver, on random symmetric matrices and
 // on the nearly degenerate spectra curvature tensors have (sphere-like pairs, cylinder-like zeros).
-#include "metric/symmetric_eigenvalues.h"
+#include "metric/geometry/symmetric_eigenvalues.h"
 
 #include <gtest/gtest.h>
 

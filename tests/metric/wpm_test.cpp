@@ -6,7 +6,7 @@
 
 #include "core/primitives.h"
 #include "metric/catalog.h"
-#include "metric/wpm_roughness.h"
+#include "metric/classic/wpm_roughness.h"
 #include "support/test_support.h"
 
 namespace {

@@ -7,8 +7,8 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
-#include "retarget/jod_scaling.h"
-#include "retarget/statistics.h"
+#include "retarget/study/jod_scaling.h"
+#include "retarget/study/statistics.h"
 #include "support/test_support.h"
 
 using jt::test::run_jodtune;

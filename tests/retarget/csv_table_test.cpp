@@ -1,4 +1,4 @@
-#include "retarget/csv_table.h"
+#include "retarget/study/csv_table.h"
 
 #include <gtest/gtest.h>
 

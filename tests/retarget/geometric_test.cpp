@@ -6,9 +6,9 @@
 #include <map>
 #include <set>
 
-#include "retarget/power_fit.h"
-#include "retarget/table_fit.h"
-#include "retarget/table_stats.h"
+#include "retarget/study/power_fit.h"
+#include "retarget/study/table_fit.h"
+#include "retarget/study/table_stats.h"
 #include "support/test_support.h"
 
 namespace rt = jt::retarget;

@@ -1,4 +1,4 @@
-#include "retarget/jod_scaling.h"
+#include "retarget/study/jod_scaling.h"
 
 #include <gtest/gtest.h>
 
@@ -6,7 +6,7 @@
 #include <map>
 #include <random>
 
-#include "retarget/statistics.h"
+#include "retarget/study/statistics.h"
 
 namespace rt = jt::retarget;
 

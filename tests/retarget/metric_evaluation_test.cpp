@@ -1,5 +1,5 @@
 // The statistics of `jodtune evaluate` and the command end to end on generated meshes.
-#include "retarget/metric_evaluation.h"
+#include "retarget/study/metric_evaluation.h"
 
 #include <gtest/gtest.h>
 
@@ -11,7 +11,7 @@
 #include "core/mesh_io.h"
 #include "core/primitives.h"
 #include "metric/catalog.h"
-#include "retarget/metric_evaluation_csv.h"
+#include "retarget/study/metric_evaluation_csv.h"
 #include "support/test_support.h"
 
 namespace {
@@ -213,7 +213,11 @@ TEST_F(EvaluateCli, BadCsvExitsOneWithOneLineNamingFileAndLine) {
   const auto good = dir.write("scores.csv", csv.str());
   r = run_jodtune({"evaluate", good.string(), "--metric", "nosuch"});
   EXPECT_EQ(r.exit_code, 1);
-  EXPECT_NE(r.err.find("unknown metric 'nosuch'"), std::string::npos) << r.err;
+  // The catalog says what is wrong with the value; the command names the flag it came from.
+  EXPECT_NE(r.err.find("--metric: unknown metric 'nosuch'"), std::string::npos) << r.err;
+  r = run_jodtune({"evaluate", good.string(), "--metric", "dame"});
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_NE(r.err.find("--metric: dame: not implemented"), std::string::npos) << r.err;
 }
 
 }  // namespace

@@ -1,4 +1,4 @@
-#include "retarget/statistics.h"
+#include "retarget/study/statistics.h"
 
 #include <gtest/gtest.h>
 
