@@ -7,7 +7,7 @@
 #include <chrono>
 #include <stdexcept>
 
-#include "codecs/encode_options.h"
+#include "codecs/draco_glb.h"
 #include "core/draco_convert.h"
 #include "core/file_bytes.h"
 #include "core/mesh_readers.h"

@@ -7,20 +7,11 @@
 #include <string>
 #include <vector>
 
+#include "codecs/encode_options.h"
 #include "core/mesh.h"
 #include "core/primitive_geometry.h"
 
 namespace jt::codecs {
-
-struct EncodeOptions {
-  int qp = 11;  // position quantization bits, 1-30
-  int qn = 10;  // normal bits (used when the mesh has normals), 1-30
-  int qt = 12;  // texture-coordinate bits, 1-30
-  int qc = 8;   // colour bits, 1-30
-  // Draco encoder speed 0-10 (= 10 - compression level; 0 compresses best). The reference
-  // candidates used compression level 7, i.e. speed 3.
-  int speed = 3;
-};
 
 struct Encoded {
   int qp = 0;

@@ -1,27 +1,14 @@
 // The .glb container goes through Draco's own glTF encoder (KHR_draco_mesh_compression), so the file
 // is exactly what Draco's tools and the viewers that bundle Draco's decoder expect.
+#include "codecs/draco_glb.h"
+
 #include <draco/compression/draco_compression_options.h>
 #include <draco/io/gltf_encoder.h>
 
 #include <stdexcept>
 #include <string>
 
-#include "codecs/encode_options.h"
-
 namespace jt::codecs {
-
-void check_options(const EncodeOptions& o) {
-  const auto check = [](const char* name, int value, int lo, int hi) {
-    if (value < lo || value > hi)
-      throw std::invalid_argument(std::string(name) + " must be in " + std::to_string(lo) + "-" +
-                                  std::to_string(hi) + ", got " + std::to_string(value));
-  };
-  check("qp (position bits)", o.qp, 1, 30);
-  check("qn (normal bits)", o.qn, 1, 30);
-  check("qt (texture-coordinate bits)", o.qt, 1, 30);
-  check("qc (colour bits)", o.qc, 1, 30);
-  check("speed", o.speed, 0, 10);
-}
 
 std::vector<std::uint8_t> draco_glb_bytes(draco::Mesh& dm, const EncodeOptions& o) {
   draco::DracoCompressionOptions settings;
