@@ -1,11 +1,11 @@
-#include "core/manifold_harmonics.h"
+#include "support/manifold_harmonics.h"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
 
-#include "core/frequency_deformation.h"
 #include "core/primitives.h"
+#include "support/frequency_deformation.h"
 #include "support/test_support.h"
 
 namespace {

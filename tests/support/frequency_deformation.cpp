@@ -1,4 +1,4 @@
-#include "core/frequency_deformation.h"
+#include "support/frequency_deformation.h"
 
 #include <cmath>
 #include <random>

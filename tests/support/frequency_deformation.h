@@ -17,8 +17,8 @@
 #include <cstddef>
 #include <vector>
 
-#include "core/manifold_harmonics.h"
 #include "core/mesh.h"
+#include "support/manifold_harmonics.h"
 
 namespace jt {
 

@@ -1,4 +1,4 @@
-#include "core/manifold_harmonics.h"
+#include "support/manifold_harmonics.h"
 
 #include <Eigen/Eigenvalues>
 #include <Eigen/SparseCholesky>
