@@ -1,8 +1,9 @@
 # Small programs that use the library directly. They are built with the project and run by ctest,
-# so the public API stays usable.
+# so the public API stays usable. They link the tuner alone, not jodtune_lib: that they link at all
+# shows the tuner's own dependencies (not the metric catalog or local maps) are all it needs.
 foreach(example make_demo_mesh tune_one_mesh build_lod_table)
   add_executable(${example} ${CMAKE_CURRENT_SOURCE_DIR}/${example}.cpp)
-  target_link_libraries(${example} PRIVATE jodtune_lib)
+  target_link_libraries(${example} PRIVATE jodtune_tuner)
 endforeach()
 
 if(JODTUNE_BUILD_TESTS)

@@ -39,6 +39,8 @@ TEST(MetricCatalog, ListParsingTakesAllOnceAndRefusesUnknownNamesAndDame) {
     FAIL() << "dame was accepted";
   } catch (const std::invalid_argument& e) {
     EXPECT_NE(std::string(e.what()).find("not implemented"), std::string::npos) << e.what();
+    // A library error is about the value; naming the flag is the command line's job.
+    EXPECT_EQ(std::string(e.what()).find("--"), std::string::npos) << e.what();
   }
 }
 
@@ -73,7 +75,7 @@ TEST(MetricCatalog, EveryMetricGivesZeroOnIdenticalMeshes) {
   }
 }
 
-// `jodtune map` names these in its error message (metric/local_map_named.cpp): keep them in step.
+// `jodtune map` names these in its error message (metric/local/local_map_named.cpp): keep them in step.
 TEST(MetricCatalog, PerVertexMapsComeFromHausdorffMsdmMsdm2AndFmpd) {
   const jt::Mesh a = jt::make_torus(1.0, 0.35, 32, 16);
   const jt::Mesh b = jt::test::with_uniform_noise(a, 0.002, 5);

@@ -4,6 +4,8 @@
 #include <algorithm>
 #include <cmath>
 #include <fstream>
+#include <iomanip>
+#include <iostream>
 #include <map>
 #include <memory>
 #include <sstream>
@@ -11,8 +13,8 @@
 #include <vector>
 
 #include "core/mesh_io.h"
-#include "metric/fmpd.h"
-#include "metric/gaussian_curvature.h"
+#include "metric/fmpd/fmpd.h"
+#include "metric/geometry/gaussian_curvature.h"
 #include "support/test_support.h"
 
 namespace jt::metric {
@@ -50,7 +52,12 @@ std::vector<Row> read_reference_csv(const std::filesystem::path& path) {
   return rows;
 }
 
-TEST(FmpdReferenceValues, EveryPairWithinToleranceOfTheAuthorsImplementation) {
+// The README's claim: every pair agrees with the authors' output to the CSV's nine printed decimals,
+// i.e. within half a unit of the last one (absolute; FMPD is in [0, 1]). Measured: at most 4.64e-10
+// (lionstatue draco_qp9), so the differences are the CSV's rounding.
+constexpr double kAgreement = 5e-10;
+
+TEST(FmpdReferenceValues, EveryPairAgreesWithTheAuthorsImplementationAsTheReadmeStates) {
   JT_REQUIRE_SHARED();
   const auto dir = test::shared_dir() / "reference";
   const std::vector<Row> rows = read_reference_csv(dir / "msdm2_fmpd_reference.csv");
@@ -58,7 +65,7 @@ TEST(FmpdReferenceValues, EveryPairWithinToleranceOfTheAuthorsImplementation) {
 
   std::map<std::string, std::unique_ptr<FmpdReference>>
       references;  // one per reference mesh, as the tuner does
-  double worst_excess = -1.0, worst_abs = 0.0;
+  double worst_abs = -1.0;
   std::string worst;
   for (const Row& row : rows) {
     auto& ref = references[row.reference];
@@ -67,16 +74,15 @@ TEST(FmpdReferenceValues, EveryPairWithinToleranceOfTheAuthorsImplementation) {
           load_mesh((test::shared_dir() / "meshes" / row.reference).string()).mesh);
     const double got = fmpd(*ref, load_mesh((dir / row.distorted).string()).mesh).value;
     const double error = std::abs(got - row.fmpd);
-    const double tolerance = std::max(0.002, 0.01 * row.fmpd);
-    EXPECT_LE(error, tolerance) << row.distorted << ": " << got << " vs " << row.fmpd;
-    if (error / tolerance > worst_excess) {
-      worst_excess = error / tolerance;
+    EXPECT_LE(error, kAgreement) << std::setprecision(12) << row.distorted << ": " << got << " vs "
+                                 << row.fmpd;
+    if (error > worst_abs) {
       worst_abs = error;
-      worst = row.distorted + " (" + std::to_string(got) + " vs " + std::to_string(row.fmpd) + ")";
+      worst = row.distorted;
     }
   }
-  std::cout << "[ fmpd     ] " << rows.size() << " pairs; worst " << worst << ": |error| " << worst_abs
-            << " = " << worst_excess << " of its tolerance\n";
+  std::cout << "[ fmpd     ] " << rows.size() << " pairs; worst " << worst << ": |error| "
+            << std::setprecision(3) << worst_abs << " (bar " << kAgreement << ")\n";
 }
 
 TEST(FmpdReferenceValues, LionstatueHasEdgesSharedTheSameWay) {

@@ -11,8 +11,8 @@
 #include <memory>
 #include <string>
 
-#include "core/frequency_deformation.h"
 #include "metric/catalog.h"
+#include "support/frequency_deformation.h"
 #include "support/test_support.h"
 
 namespace {
@@ -111,10 +111,14 @@ TEST_P(FrequencyOrdering, MatchesPaper) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Paper001Table1, FrequencyOrdering,
-                         ::testing::Values(Expectation{"rms", true}, Expectation{"hausdorff", true},
-                                           Expectation{"msdm", false}, Expectation{"msdm2", false},
-                                           Expectation{"fmpd", false}, Expectation{"3dwpm1", false},
-                                           Expectation{"3dwpm2", false}),
+                         // Table 1's columns (RMS, GL1, GL2, Hd, MSDM, 3DWPM1, 3DWPM2, SF), as
+                         // its LF_0.02 and HF_0.005 rows order them, plus MSDM2 and FMPD, which are
+                         // not in the table and are expected to follow the observers.
+                         ::testing::Values(Expectation{"rms", true}, Expectation{"gl1", true},
+                                           Expectation{"gl2", false}, Expectation{"hausdorff", true},
+                                           Expectation{"msdm", false}, Expectation{"3dwpm1", false},
+                                           Expectation{"3dwpm2", false}, Expectation{"sf", false},
+                                           Expectation{"msdm2", false}, Expectation{"fmpd", false}),
                          [](const ::testing::TestParamInfo<Expectation>& p) {
                            std::string name = p.param.metric;
                            return name[0] >= '0' && name[0] <= '9' ? "m" + name : name;
