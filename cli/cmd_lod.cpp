@@ -17,12 +17,12 @@ namespace {
 
 struct LodArgs {
   std::string mesh, out_dir, report, html;
-  std::string ratios = "1,0.5,0.25,0.125,0.0625,0.03125";
+  std::string ratios = jt::tuner::format_ratio_list(jt::tuner::LodTableOptions{}.ratios);
   std::string qp;  // empty: uncompressed levels; N; or "auto"
-  std::string auto_qps = "6:16";
-  std::string criterion = "cumulative";
-  std::string metric = jt::tuner::to_string(jt::tuner::kDefaultMetric);
-  double threshold = 0.7;
+  std::string auto_qps = jt::tuner::format_qp_list(jt::tuner::LodTableOptions{}.auto_qps);
+  std::string criterion = jt::tuner::to_string(jt::tuner::LodTableOptions{}.criterion);
+  std::string metric = jt::tuner::to_string(jt::tuner::LodTableOptions{}.metric);
+  double threshold = jt::tuner::LodTableOptions{}.threshold;
   bool json = false, quiet = false;
   jt::cli::ViewingCli viewing;
   jt::cli::AppearanceCli appearance;

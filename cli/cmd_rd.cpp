@@ -16,7 +16,7 @@ namespace {
 struct RdArgs {
   std::string mesh, csv, svg, html;
   std::string y = "jod";
-  double threshold = 1.0;
+  double threshold = jt::tuner::RdOptions{}.threshold;
   bool quiet = false;
   jt::cli::ViewingCli viewing;
   jt::cli::GridCli grid;

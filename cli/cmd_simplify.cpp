@@ -24,7 +24,7 @@ struct SimplifyArgs {
   double ratio = 0.0;
   std::size_t faces = 0;
   bool chain = false, json = false, unlock_boundary = false, unlock_seams = false;
-  std::vector<double> ratios = {1, 0.5, 0.25, 0.125, 0.0625, 0.03125};
+  std::vector<double> ratios = jt::lod::kDefaultChainRatios;
 };
 
 double seconds_since(std::chrono::steady_clock::time_point t) {

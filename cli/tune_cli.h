@@ -85,8 +85,8 @@ inline int parse_bits(const std::string& text, const std::string& flag) {
 
 // The candidate grid's options: --ratios, --qp, --metric, --container, --qn, --qt, --speed.
 struct GridCli {
-  std::string ratios = "1,0.5,0.25,0.125,0.0625";
-  std::string qp = "6:16";
+  std::string ratios = format_ratio_list(GridOptions{}.ratios);
+  std::string qp = format_qp_list(GridOptions{}.qps);
   std::string metric;  // empty: kDefaultMetric (TuneRunCli: msdm2,fmpd under --params)
   std::string container = "glb";
   std::string qn = "auto", qt = "auto";
@@ -144,8 +144,8 @@ struct GridCli {
 
 // --threshold and --search, shared by tune and tune-all.
 struct SearchCli {
-  double threshold = 1.0;
-  std::string search = "smart";
+  double threshold = SearchOptions{}.threshold;
+  std::string search = to_string(SearchOptions{}.mode);
 
   void add(CLI::App& app) {
     app.add_option("--threshold", threshold, "JOD budget: accept JOD >= -threshold")->capture_default_str();
@@ -184,7 +184,7 @@ struct AppearanceCli {
 
 // How the rendered JOD draws (tune, tune-all, rd, lod): --views, --display, --render-samples.
 struct RenderViewsCli {
-  std::string display = "standard_fhd";
+  std::string display = RenderedOptions{}.viewing.display.name;
   int views = render::kDefaultViews, samples = render::RenderSettings{}.samples_per_side;
 
   void add(CLI::App& app) {

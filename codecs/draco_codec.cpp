@@ -2,7 +2,6 @@
 
 #include <draco/compression/decode.h>
 #include <draco/compression/encode.h>
-#include <tbb/parallel_for.h>
 
 #include <chrono>
 #include <stdexcept>
@@ -78,28 +77,6 @@ std::vector<std::uint8_t> make_draco_glb(const jt::Mesh& mesh, const EncodeOptio
   check_options(options);
   if (mesh.faces.empty()) throw std::runtime_error("encode: the mesh has no triangles");
   return draco_glb_bytes(*jt::to_draco_mesh(mesh), options);
-}
-
-std::vector<int> default_qps() {
-  std::vector<int> qps;
-  for (int qp = 6; qp <= 16; ++qp) qps.push_back(qp);
-  return qps;
-}
-
-std::vector<Encoded> sweep(const jt::Mesh& mesh, const std::vector<int>& qps, const EncodeOptions& base) {
-  for (const int qp : qps) {
-    EncodeOptions o = base;
-    o.qp = qp;
-    check_options(o);  // fail before any work, on the calling thread
-  }
-  std::vector<Encoded> out(qps.size());
-  // Candidates are independent; one per task (each is a whole Draco encode + decode).
-  tbb::parallel_for(std::size_t(0), qps.size(), [&](std::size_t i) {
-    EncodeOptions o = base;
-    o.qp = qps[i];
-    out[i] = encode(mesh, o);
-  });
-  return out;
 }
 
 std::size_t uncompressed_glb_size(const jt::Mesh& mesh) { return jt::uncompressed_glb_bytes(mesh).size(); }

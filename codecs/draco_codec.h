@@ -41,14 +41,6 @@ Encoded encode(const jt::Mesh& mesh, const EncodeOptions& options);
 // Draco's own glTF encoder) with the same quantization and speed as encode().
 std::vector<std::uint8_t> make_draco_glb(const jt::Mesh& mesh, const EncodeOptions& options);
 
-// 6, 7, ..., 16: the range the sweep covers unless told otherwise.
-std::vector<int> default_qps();
-
-// One candidate per qp, in the order given, encoded in parallel (TBB); `base` supplies the other
-// settings.
-std::vector<Encoded> sweep(const jt::Mesh& mesh, const std::vector<int>& qps = default_qps(),
-                           const EncodeOptions& base = {});
-
 // Size of the same mesh as an uncompressed GLB (float32 positions, uint32 indices): the "no codec"
 // baseline.
 std::size_t uncompressed_glb_size(const jt::Mesh& mesh);

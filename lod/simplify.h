@@ -48,13 +48,15 @@ struct LodLevel {
   std::string limit_reason;
 };
 
+// The default chain: halvings down to 1/32 of the triangles.
+inline const std::vector<double> kDefaultChainRatios = {1, 0.5, 0.25, 0.125, 0.0625, 0.03125};
+
 // Levels in the order of `ratios` (sorted descending first), each snapshotted from the same
 // decimation pass. The chain stops at the first level that could not be made smaller than the one
 // before it; a level that got smaller but missed its target is kept with reached_target = false.
 // options.ratio / target_faces are ignored; the locking options apply.
 std::vector<LodLevel> simplify_chain(const jt::Mesh& mesh,
-                                     const std::vector<double>& ratios = {1, 0.5, 0.25, 0.125, 0.0625,
-                                                                          0.03125},
+                                     const std::vector<double>& ratios = kDefaultChainRatios,
                                      const SimplifyOptions& options = {});
 
 // The triangle count a ratio asks for: round(ratio * faces), at least 1 for a non-empty mesh.

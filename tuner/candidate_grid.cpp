@@ -167,8 +167,7 @@ CandidateRecord CandidateGrid::score(const codecs::Encoded& encoded, retarget::C
                         options_.params ? options_.params->types : retarget::TypeTable{},
                         options_.params ? &options_.params->table : nullptr);
   }
-  r.within_budget =
-      r.judgement.jod >= -threshold_ && appearance_within(r.metrics.appearance, appearance_threshold_);
+  r.within_budget = within_budget(r.judgement.jod, r.metrics.appearance, threshold_, appearance_threshold_);
   r.seconds = seconds_since(start);
   return r;
 }

@@ -12,6 +12,7 @@
 #include "retarget/model.h"
 #include "tuner/attribute_plan.h"
 #include "tuner/candidate_source.h"
+#include "tuner/defaults.h"
 #include "tuner/params_file.h"
 #include "tuner/rendered_scorer.h"
 #include "tuner/scorer.h"
@@ -24,8 +25,8 @@ Container parse_container(const std::string& name);  // "glb" | "drc"
 std::string to_string(Container container);
 
 struct GridOptions {
-  std::vector<double> ratios = {1, 0.5, 0.25, 0.125, 0.0625};
-  std::vector<int> qps = {6, 7, 8, 9, 10, 11, 12, 13, 14, 15, 16};
+  std::vector<double> ratios = kTuneRatios;
+  std::vector<int> qps = default_qps();
   MetricChoice metric = kDefaultMetric;
   std::optional<metric::Shading> shading;  // set: the appearance metric is computed too (raw)
   Container container = Container::Glb;

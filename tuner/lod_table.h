@@ -11,6 +11,7 @@
 #include "codecs/draco_codec.h"
 #include "lod/simplify.h"
 #include "tuner/candidate_source.h"
+#include "tuner/defaults.h"
 #include "tuner/lod_judges.h"
 #include "tuner/rendered_scorer.h"
 #include "tuner/scorer.h"
@@ -24,14 +25,14 @@ SwapCriterion parse_swap_criterion(const std::string& name);
 std::string to_string(SwapCriterion criterion);
 
 struct LodTableOptions {
-  std::vector<double> ratios = {1, 0.5, 0.25, 0.125, 0.0625, 0.03125};
+  std::vector<double> ratios = kLodRatios;
   // No value: levels ship uncompressed. A value: every level at that qp.
   std::optional<int> qp;
   // --qp auto: per level, the cheapest of these qps within budget at the level's swap distance.
   bool qp_auto = false;
-  std::vector<int> auto_qps = {6, 7, 8, 9, 10, 11, 12, 13, 14, 15, 16};
+  std::vector<int> auto_qps = default_qps();
   SwapCriterion criterion = SwapCriterion::Cumulative;
-  double threshold = 0.7;  // δ: the paper found 0.7 JOD matched an artist's choices for popping
+  double threshold = kLodDelta;  // δ
   // Cvvdp: each swap distance is searched for with the level rendered at that distance's screen
   // size and judged by ColorVideoVDP (tuner/lod_judges.h); the geometric choices invert the model.
   MetricChoice metric = kDefaultMetric;

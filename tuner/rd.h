@@ -17,7 +17,7 @@ struct RdOptions {
   // grid.metric Cvvdp.
   RenderedOptions rendered;
   ViewingSpec viewing;
-  double threshold = 1.0;  // only for the within_budget column
+  double threshold = kJodThreshold;  // only for the within_budget column
   // With grid.shading, also only for the within_budget column; every row reports its appearance.
   std::optional<double> appearance_threshold;
   std::function<void(std::size_t, std::size_t)> progress;

@@ -23,6 +23,24 @@ bool cheaper_candidate(std::size_t bytes_a, double jod_a, const GridIndex& a, st
   return a.qp_index < b.qp_index;
 }
 
+bool within_budget(double jod, double appearance, double threshold,
+                   const std::optional<double>& appearance_threshold) {
+  return jod >= -threshold && (!appearance_threshold || appearance <= *appearance_threshold);
+}
+
+std::optional<Choice> choose(const std::vector<ScoredCandidate>& c) {
+  std::optional<std::size_t> best, top;
+  for (std::size_t i = 0; i < c.size(); ++i) {
+    if (c[i].within_budget && (!best || cheaper_candidate(c[i].bytes, c[i].jod, c[i].index, c[*best].bytes,
+                                                          c[*best].jod, c[*best].index)))
+      best = i;
+    if (!top || c[i].jod > c[*top].jod || (c[i].jod == c[*top].jod && c[i].bytes < c[*top].bytes)) top = i;
+  }
+  if (best) return Choice{*best, true};
+  if (top) return Choice{*top, false};
+  return std::nullopt;
+}
+
 namespace {
 
 enum class State : unsigned char { Unknown, Evaluated, ImpliedFail };
@@ -44,8 +62,7 @@ class Grid {
   GridIndex index(std::size_t i) const { return {i / qps_, i % qps_}; }
   std::size_t size() const { return state_.size(); }
   bool passes(std::size_t i) const {
-    return jod_[i] >= -opt_.threshold &&
-           (!opt_.appearance_threshold || app_[i] <= *opt_.appearance_threshold);
+    return within_budget(jod_[i], app_[i], opt_.threshold, opt_.appearance_threshold);
   }
   // Fails by more than the slack on either budget: safe to infer failures of what it dominates.
   bool clearly_fails(std::size_t i) const {
@@ -123,15 +140,20 @@ class Grid {
     }
   }
 
+  // choose() over the evaluated candidates; Choice::position is the grid's (at()).
+  std::optional<Choice> choice() const {
+    std::vector<ScoredCandidate> scored;
+    for (std::size_t i = 0; i < size(); ++i)
+      if (state_[i] == State::Evaluated)
+        scored.push_back({index(i), ev_.bytes(index(i)), jod_[i], passes(i)});
+    std::optional<Choice> c = choose(scored);
+    if (c) c->position = at(scored[c->position].index);
+    return c;
+  }
   std::optional<std::size_t> best_passing() const {
-    std::optional<std::size_t> best;
-    for (std::size_t i = 0; i < size(); ++i) {
-      if (state_[i] != State::Evaluated || !passes(i)) continue;
-      if (!best || cheaper_candidate(ev_.bytes(index(i)), jod_[i], index(i), ev_.bytes(index(*best)),
-                                     jod_[*best], index(*best)))
-        best = i;
-    }
-    return best;
+    const std::optional<Choice> c = choice();
+    if (c && c->within_budget) return c->position;
+    return std::nullopt;
   }
 
   // Unknown candidates that could still beat (or tie) the best one found: one bisection probe per
@@ -158,16 +180,11 @@ class Grid {
 
   SearchResult finish() {
     result_.chosen.reset();
-    if (const auto best = best_passing()) result_.chosen = index(*best);
-    if (!result_.chosen) {
-      std::optional<std::size_t> top;
-      for (std::size_t i = 0; i < size(); ++i) {
-        if (state_[i] != State::Evaluated) continue;
-        if (!top || jod_[i] > jod_[*top] ||
-            (jod_[i] == jod_[*top] && ev_.bytes(index(i)) < ev_.bytes(index(*top))))
-          top = i;
-      }
-      if (top) result_.best_effort = index(*top);
+    if (const std::optional<Choice> c = choice()) {
+      if (c->within_budget)
+        result_.chosen = index(c->position);
+      else
+        result_.best_effort = index(c->position);
     }
     for (std::size_t level = 0; level < levels_; ++level)
       if (exhaustive_[level]) result_.exhaustive_levels.push_back(level);

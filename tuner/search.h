@@ -8,6 +8,8 @@
 #include <string>
 #include <vector>
 
+#include "tuner/defaults.h"
+
 namespace jt::tuner {
 
 // One grid point: levels are ordered finest (ratio 1) to coarsest, qps ascending.
@@ -39,10 +41,10 @@ std::string to_string(SearchMode mode);
 struct SearchOptions {
   // The three JOD settings positionally, so {mode, threshold, margin} stays valid with the
   // appearance fields after them left at their defaults.
-  SearchOptions(SearchMode mode_ = SearchMode::Smart, double threshold_ = 1.0, double margin_ = 0.1)
+  SearchOptions(SearchMode mode_ = SearchMode::Smart, double threshold_ = kJodThreshold, double margin_ = 0.1)
       : mode(mode_), threshold(threshold_), margin(margin_) {}
   SearchMode mode = SearchMode::Smart;
-  double threshold = 1.0;  // within budget ⇔ JOD ≥ −threshold
+  double threshold = kJodThreshold;  // within budget ⇔ JOD ≥ −threshold
   // Slack of the monotonicity assumption, in JOD. Smart search only infers "fails" from a point that
   // fails by more than this, and a pair of evaluated points that breaks monotonicity by more than
   // this switches both their levels to exhaustive evaluation. Metric noise between neighbouring qps
@@ -87,9 +89,28 @@ struct SearchResult {
 
 SearchResult search(CandidateEvaluator& evaluator, const SearchOptions& options);
 
+// The one budget rule (search, the grid's records, tune, rd, lod's --qp auto): JOD >= -threshold
+// and, with an appearance threshold, an appearance error no larger than it (NaN is not).
+bool within_budget(double jod, double appearance, double threshold,
+                   const std::optional<double>& appearance_threshold);
+
 // The tie-break rule on its own, for callers that rank candidates themselves (reports, tests).
 // True when a should be chosen over b; both are within budget.
 bool cheaper_candidate(std::size_t bytes_a, double jod_a, const GridIndex& a, std::size_t bytes_b,
                        double jod_b, const GridIndex& b);
+
+// The one choice among scored candidates (search and tune): the cheapest within budget
+// (cheaper_candidate's ties), or with none within budget the best JOD (ties: fewer bytes).
+struct ScoredCandidate {
+  GridIndex index;
+  std::size_t bytes = 0;
+  double jod = 0.0;
+  bool within_budget = false;
+};
+struct Choice {
+  std::size_t position = 0;  // into the candidates given
+  bool within_budget = false;
+};
+std::optional<Choice> choose(const std::vector<ScoredCandidate>& candidates);  // nullopt: none given
 
 }  // namespace jt::tuner

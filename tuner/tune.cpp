@@ -107,30 +107,14 @@ TuneRun tune(const Mesh& mesh, const TuneOptions& options, std::unique_ptr<Candi
     }
   for (const auto& c : out.candidate_index) out.candidates.push_back(grid.record(c));
 
+  std::vector<ScoredCandidate> scored;
   for (std::size_t i = 0; i < out.candidates.size(); ++i) {
     const CandidateRecord& r = out.candidates[i];
-    if (!r.within_budget) continue;
-    if (!out.chosen) {
-      out.chosen = i;
-      continue;
-    }
-    const CandidateRecord& b = out.candidates[*out.chosen];
-    if (cheaper_candidate(r.bytes, r.judgement.jod, out.candidate_index[i], b.bytes, b.judgement.jod,
-                          out.candidate_index[*out.chosen]))
-      out.chosen = i;
+    scored.push_back({out.candidate_index[i], r.bytes, r.judgement.jod, r.within_budget});
   }
-  out.within_budget = out.chosen.has_value();
-  if (!out.chosen) {
-    for (std::size_t i = 0; i < out.candidates.size(); ++i) {
-      if (!out.chosen) {
-        out.chosen = i;
-        continue;
-      }
-      const CandidateRecord& r = out.candidates[i];
-      const CandidateRecord& b = out.candidates[*out.chosen];
-      if (r.judgement.jod > b.judgement.jod || (r.judgement.jod == b.judgement.jod && r.bytes < b.bytes))
-        out.chosen = i;
-    }
+  if (const std::optional<Choice> c = choose(scored)) {
+    out.chosen = c->position;
+    out.within_budget = c->within_budget;
   }
 
   if (out.chosen && options.check_rendered) {

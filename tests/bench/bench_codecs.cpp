@@ -1,10 +1,12 @@
-// Draco qp sweep (6-16, parallel) and single encodes on nefertiti.obj (100K triangles); skipped
-// without ../shared.
+// The tuner's Draco candidates of one level (qp 6-16, encoded in parallel as the candidate grid
+// encodes them) and single encodes on nefertiti.obj (100K triangles); skipped without ../shared.
 #include <benchmark/benchmark.h>
+#include <tbb/parallel_for.h>
 
 #include "codecs/draco_codec.h"
 #include "core/mesh_io.h"
 #include "support/test_support.h"
+#include "tuner/defaults.h"
 
 namespace {
 
@@ -13,8 +15,17 @@ const jt::Mesh* nefertiti() { return jt::test::shared_mesh("nefertiti.obj"); }
 void BM_SweepQp6To16(benchmark::State& state) {
   const jt::Mesh* mesh = nefertiti();
   if (!mesh) return state.SkipWithError("../shared/meshes/nefertiti.obj is absent");
-  for (auto _ : state) benchmark::DoNotOptimize(jt::codecs::sweep(*mesh).data());
-  state.counters["candidates"] = double(jt::codecs::default_qps().size());
+  const std::vector<int> qps = jt::tuner::default_qps();
+  for (auto _ : state) {
+    std::vector<jt::codecs::Encoded> out(qps.size());
+    tbb::parallel_for(std::size_t(0), qps.size(), [&](std::size_t i) {
+      jt::codecs::EncodeOptions o;
+      o.qp = qps[i];
+      out[i] = jt::codecs::encode(*mesh, o);
+    });
+    benchmark::DoNotOptimize(out.data());
+  }
+  state.counters["candidates"] = double(qps.size());
 }
 BENCHMARK(BM_SweepQp6To16)->Unit(benchmark::kMillisecond)->UseRealTime();
 

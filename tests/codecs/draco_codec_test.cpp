@@ -67,24 +67,19 @@ TEST(DracoCodec, DecodedPositionsLieWithinHalfAQuantizationStep) {
   }
 }
 
-TEST(DracoCodec, SweepBytesGrowWithQp) {
+TEST(DracoCodec, BytesGrowWithQp) {
   const Mesh mesh = test_mesh(5);  // 10242 vertices
-  const auto qps = jt::codecs::default_qps();
-  ASSERT_EQ(qps.front(), 6);
-  ASSERT_EQ(qps.back(), 16);
-  const auto sweep = jt::codecs::sweep(mesh, qps);
-  ASSERT_EQ(sweep.size(), qps.size());
+  std::vector<jt::codecs::Encoded> sweep;
+  for (int qp = 6; qp <= 16; ++qp) {
+    EncodeOptions o;
+    o.qp = qp;
+    sweep.push_back(jt::codecs::encode(mesh, o));
+  }
   for (std::size_t i = 0; i < sweep.size(); ++i) {
-    EXPECT_EQ(sweep[i].qp, qps[i]);
-    // The parallel sweep gives what a single encode gives.
-    if (i == 5) {
-      EncodeOptions o;
-      o.qp = qps[i];
-      EXPECT_EQ(jt::codecs::encode(mesh, o).drc, sweep[i].drc);
-    }
+    EXPECT_EQ(sweep[i].qp, int(6 + i));
     if (i == 0) continue;
-    EXPECT_GT(sweep[i].drc_bytes, sweep[i - 1].drc_bytes) << "qp " << qps[i];
-    EXPECT_GT(sweep[i].glb_bytes, sweep[i - 1].glb_bytes) << "qp " << qps[i];
+    EXPECT_GT(sweep[i].drc_bytes, sweep[i - 1].drc_bytes) << "qp " << sweep[i].qp;
+    EXPECT_GT(sweep[i].glb_bytes, sweep[i - 1].glb_bytes) << "qp " << sweep[i].qp;
   }
   const std::size_t raw = jt::codecs::uncompressed_glb_size(mesh);
   // float32 positions and uint32 indices alone: 12 bytes per vertex, 12 per face.
@@ -133,7 +128,6 @@ TEST(DracoCodec, RejectsBadOptionsAndEmptyMeshes) {
        {EncodeOptions{0}, EncodeOptions{31}, EncodeOptions{11, 0}, EncodeOptions{11, 10, 31},
         EncodeOptions{11, 10, 12, 8, 11}, EncodeOptions{11, 10, 12, 8, -1}})
     EXPECT_THROW(jt::codecs::encode(mesh, bad), std::invalid_argument);
-  EXPECT_THROW(jt::codecs::sweep(mesh, {8, 40}), std::invalid_argument);
   EXPECT_THROW(jt::codecs::encode(Mesh(), EncodeOptions()), std::runtime_error);
   jt::test::TempDir dir;
   EXPECT_THROW(jt::codecs::write_encoded(mesh, {}, dir.file("x.obj").string()), std::runtime_error);

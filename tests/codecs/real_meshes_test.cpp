@@ -22,12 +22,13 @@ TEST(DracoRealMeshes, GlbReadsBackAsDecodedAndBytesGrowWithQp) {
   for (const auto& file : files) {
     SCOPED_TRACE(file.filename().string());
     const jt::Mesh mesh = jt::load_mesh(file.string()).mesh;
-    const auto sweep = jt::codecs::sweep(mesh, {6, 11, 16});
-    ASSERT_EQ(sweep.size(), 3u);
-    for (std::size_t i = 0; i < sweep.size(); ++i) {
-      const auto& e = sweep[i];
+    std::vector<jt::codecs::Encoded> sweep;
+    for (int qp : {6, 11, 16}) {
       jt::codecs::EncodeOptions o;
-      o.qp = e.qp;
+      o.qp = qp;
+      sweep.push_back(jt::codecs::encode(mesh, o));
+      const jt::codecs::Encoded& e = sweep.back();
+      const std::size_t i = sweep.size() - 1;
       const fs::path glb = dir.file(file.stem().string() + "_" + std::to_string(e.qp) + ".glb");
       jt::codecs::write_encoded(mesh, o, glb.string());
       EXPECT_EQ(fs::file_size(glb), e.glb_bytes);
