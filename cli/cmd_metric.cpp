@@ -150,7 +150,9 @@ RenderedOutcome score_rendered(const MetricOptions& o) {
         std::make_shared<const jt::GltfAsset>(jt::read_gltf_asset(o.reference)), ro);
   else
     scorer = std::make_unique<jt::tuner::RenderedScorer>(jt::load_mesh(o.reference).mesh, ro);
-  const jt::render::Scene test = is_asset_file(o.test)
+  // Both sides are drawn alike: a test asset with its materials against an asset, as a bare mesh
+  // (the renderer's grey) against a bare mesh, which is how tune scores the GLB it writes for one.
+  const jt::render::Scene test = scorer->renders_asset() && is_asset_file(o.test)
                                      ? jt::render::build_scene(jt::read_gltf_asset(o.test))
                                      : jt::render::build_scene(jt::load_mesh(o.test).mesh, o.test);
   const jt::tuner::RenderedScore score = scorer->score_scene(test);

@@ -107,6 +107,9 @@ class RenderedJudge : public SwapJudge {
     nearest_angle_ = nearest.visual_angle_deg;
     nearest_distance_ = nearest.distance(g_.me, g_.viewing.fov_deg, g_.viewing.display_fov_deg);
     const double min_angle = kRenderedSwapMinPixels / base_->options().viewing.display.pixels_per_degree();
+    // The closest a swap can be: the object fills the display's height (closer, it does not fit).
+    filling_distance_ = retarget::Viewing::from_screen_fraction(1.0, g_.viewing.display_fov_deg)
+                            .distance(g_.me, g_.viewing.fov_deg, g_.viewing.display_fov_deg);
     farthest_distance_ = retarget::Viewing::from_visual_angle(std::min(min_angle, nearest_angle_))
                              .distance(g_.me, g_.viewing.fov_deg, g_.viewing.display_fov_deg);
   }
@@ -130,7 +133,7 @@ class RenderedJudge : public SwapJudge {
   DistanceNeed need(std::size_t id, double budget, double not_before) override {
     DistanceNeed out;
     out.metric = "cvvdp";
-    double fails = std::max(not_before, nearest_distance_);
+    double fails = std::max(not_before, filling_distance_);
     out.distance = fails;
     if (holds(id, budget, fails)) return out;
     double ok = fails;
@@ -199,7 +202,7 @@ class RenderedJudge : public SwapJudge {
 
   std::unique_ptr<RenderedScorer> base_;
   SwapGeometry g_;
-  double nearest_angle_ = 0, nearest_distance_ = 0, farthest_distance_ = 0;
+  double nearest_angle_ = 0, nearest_distance_ = 0, filling_distance_ = 0, farthest_distance_ = 0;
   std::vector<Measured> measured_;
   std::vector<const ShippedLevel*> reference_levels_;
   std::vector<std::shared_ptr<const render::Scene>> references_;

@@ -69,7 +69,9 @@ std::unique_ptr<SwapJudge> geometric_swap_judge(const Mesh& original, std::size_
 std::unique_ptr<SwapJudge> rendered_swap_judge(std::unique_ptr<RenderedScorer> base,
                                                const SwapGeometry& geometry);
 
-// The rendered judge's search: from `start` outwards by this factor until a distance holds, then
+// The rendered judge's search: from the previous level's swap, or the distance at which the object
+// fills the display's height (a swap cannot usefully come closer), outwards by this factor until a
+// distance holds, then
 // this many halvings of the bracket (in log distance): 1.5^(1/32), about 1.3% of the distance.
 inline constexpr double kRenderedSwapGrowth = 1.5;
 inline constexpr int kRenderedSwapBisections = 5;

@@ -110,7 +110,9 @@ TEST(LodTable, RenderedSwapsLandOnTheirBudget) {
   o.rendered.views = 2;
   o.ratios = {1, 0.25, 0.0625, 0.015625};
   const LodTable t = build_lod_table(mesh, o);
-  const double nearest = o.viewing.resolve(t.me).distance(t.me, o.viewing.fov_deg, o.viewing.display_fov_deg);
+  // Where the search starts: the object filling the display's height.
+  const double nearest = retarget::Viewing::from_screen_fraction(1.0, o.viewing.display_fov_deg)
+                             .distance(t.me, o.viewing.fov_deg, o.viewing.display_fov_deg);
   const double precision = std::pow(kRenderedSwapGrowth, 1.0 / (1 << kRenderedSwapBisections));
   auto rendered_jod = [&](const Mesh& level, double distance) {
     RenderedOptions ro = o.rendered;
