@@ -71,14 +71,13 @@ struct ViewingCli {
 
 // "auto" or a number of bits in 1..30.
 inline int parse_bits(const std::string& text, const std::string& flag) {
-  std::size_t used = 0;
   int bits = 0;
   try {
-    bits = std::stoi(text, &used);
-  } catch (const std::exception&) {
-    used = 0;
+    bits = parse_integer(text, flag);
+  } catch (const std::runtime_error&) {
+    bits = 0;
   }
-  if (used == 0 || used != text.size() || bits < 1 || bits > 30)
+  if (bits < 1 || bits > 30)
     throw std::runtime_error(flag + ": expected auto or bits in 1..30, got '" + text + "'");
   return bits;
 }

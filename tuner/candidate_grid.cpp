@@ -15,7 +15,15 @@ double seconds_since(std::chrono::steady_clock::time_point start) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }
 
-int parse_int(const std::string& s, const std::string& what) {
+std::vector<std::string> split(const std::string& text, char sep) {
+  std::vector<std::string> parts;
+  std::stringstream in(text);
+  for (std::string part; std::getline(in, part, sep);) parts.push_back(part);
+  return parts;
+}
+}  // namespace
+
+int parse_integer(const std::string& s, const std::string& what) {
   std::size_t used = 0;
   int v = 0;
   try {
@@ -27,14 +35,6 @@ int parse_int(const std::string& s, const std::string& what) {
     throw std::runtime_error("bad " + what + " '" + s + "' (expected an integer)");
   return v;
 }
-
-std::vector<std::string> split(const std::string& text, char sep) {
-  std::vector<std::string> parts;
-  std::stringstream in(text);
-  for (std::string part; std::getline(in, part, sep);) parts.push_back(part);
-  return parts;
-}
-}  // namespace
 
 Container parse_container(const std::string& name) {
   if (name == "glb") return Container::Glb;
@@ -50,13 +50,13 @@ std::vector<int> parse_qp_list(const std::string& text) {
     const auto parts = split(text, ':');
     if (parts.size() < 2 || parts.size() > 3)
       throw std::runtime_error("bad qp range '" + text + "' (expected FIRST:LAST or FIRST:LAST:STEP)");
-    const int first = parse_int(parts[0], "qp"), last = parse_int(parts[1], "qp");
-    const int step = parts.size() == 3 ? parse_int(parts[2], "qp step") : 1;
+    const int first = parse_integer(parts[0], "qp"), last = parse_integer(parts[1], "qp");
+    const int step = parts.size() == 3 ? parse_integer(parts[2], "qp step") : 1;
     if (step <= 0 || last < first)
       throw std::runtime_error("bad qp range '" + text + "' (needs FIRST <= LAST and STEP > 0)");
     for (int q = first; q <= last; q += step) qps.push_back(q);
   } else {
-    for (const auto& part : split(text, ',')) qps.push_back(parse_int(part, "qp"));
+    for (const auto& part : split(text, ',')) qps.push_back(parse_integer(part, "qp"));
   }
   for (int q : qps)
     if (q < 1 || q > 30) throw std::runtime_error("qp " + std::to_string(q) + " is outside 1..30");

@@ -43,6 +43,8 @@ struct GridOptions {
   std::shared_ptr<const CalibratedParams> params;
 };
 
+// The whole of `text` as an integer; std::runtime_error naming `what` otherwise.
+int parse_integer(const std::string& text, const std::string& what);
 // Parses "6:16", "6:16:2" or "8,11,14" into ascending, distinct qps in 1..30.
 std::vector<int> parse_qp_list(const std::string& text);
 // Parses "1,0.5,0.25" into distinct ratios in (0, 1], sorted descending.

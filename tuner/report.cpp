@@ -245,9 +245,12 @@ std::string tune_summary(const InputFacts& input, const TuneOptions& options, co
                 format_bytes(c.bytes).c_str(), to_string(options.grid.container).c_str(), c.judgement.jod,
                 c.judgement.decided_metric.c_str(), c.judgement.extrapolated ? ", extrapolated" : "");
   out << buf;
+  // Under the rendered JOD the JOD above is the rendered one; say only which view decided.
+  const bool rendered_decides = options.grid.metric == MetricChoice::Cvvdp;
   if (c.rendered) {
-    std::snprintf(buf, sizeof buf, "  rendered JOD %.3f (ColorVideoVDP, worst of %zu views: view %zu)\n",
-                  c.rendered->jod, c.rendered->view_cvvdp.size(), c.rendered->worst_view);
+    std::snprintf(buf, sizeof buf, "  %s%.3f (ColorVideoVDP, worst of %zu views: view %zu)\n",
+                  rendered_decides ? "rendered: " : "rendered JOD ", c.rendered->jod, c.rendered->view_cvvdp.size(),
+                  c.rendered->worst_view);
     out << buf;
   }
   if (std::isfinite(c.metrics.appearance)) {
@@ -264,7 +267,7 @@ std::string tune_summary(const InputFacts& input, const TuneOptions& options, co
                   b.saved_bytes >= 0 ? "saves" : "costs", delta.c_str(), b.saved_bytes >= 0 ? "" : " more",
                   100.0 * std::fabs(b.saved_fraction), 100.0 * b.saved_geometry_fraction);
     out << buf;
-    if (b.rendered_jod) {
+    if (b.rendered_jod && !rendered_decides) {
       std::snprintf(buf, sizeof buf, "     %-24s rendered JOD %7.3f\n", "", *b.rendered_jod);
       out << buf;
     }

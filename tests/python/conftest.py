@@ -17,8 +17,9 @@ import pytest
 import jodtune  # noqa: F401  (a module that does not import must fail the run)
 
 # Small enough that the whole run stays well under three minutes on two busy cores.
-TUNE_OPTIONS = {"qp": "8:12", "ratios": "1,0.5"}
-TUNE_FLAGS = ["--qp", "8:12", "--ratios", "1,0.5"]
+# A small grid and two rendered views: these tests are about the fleet doing what tune-all does.
+TUNE_OPTIONS = {"qp": "8:12", "ratios": "1,0.5", "views": "2"}
+TUNE_FLAGS = ["--qp", "8:12", "--ratios", "1,0.5", "--views", "2"]
 
 
 def binary():

@@ -104,7 +104,7 @@ def test_command_line(fleet_dir, tune_all_reference, tmp_path):
 
     _, ref_rows = tune_all_reference
     r = subprocess.run([sys.executable, "-m", "jodtune.fleet", fleet_dir, "--out-dir", str(tmp_path),
-                        "--workers", "2", "--qp", "8:12", "--ratios", "1,0.5"],
+                        "--workers", "2", "--qp", "8:12", "--ratios", "1,0.5", "--views", "2"],
                        capture_output=True, text=True, timeout=300)
     assert r.returncode == 0, r.stderr
     assert "7/7 done, 0 failed" in r.stderr and "time left" in r.stderr

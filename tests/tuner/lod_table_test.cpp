@@ -12,35 +12,52 @@
 namespace jt::tuner {
 namespace {
 
-TEST(LodTable, SwapDistancesAreMonotoneAndHoldTheBudget) {
-  DemoMeshOptions d;
-  d.subdivisions = 4;
-  const Mesh mesh = make_demo_mesh(d);
+// The geometric tables of the demo mesh under both criteria, uncompressed and at qp 11.
+struct GeometricTable {
+  LodTableOptions options;
+  LodTable table;
+};
+const Mesh& demo_mesh() {
+  static const Mesh mesh = [] {
+    DemoMeshOptions d;
+    d.subdivisions = 4;
+    return make_demo_mesh(d);
+  }();
+  return mesh;
+}
+std::vector<GeometricTable> geometric_tables() {
+  std::vector<GeometricTable> out;
   for (SwapCriterion criterion : {SwapCriterion::Cumulative, SwapCriterion::Step})
     for (std::optional<int> qp : {std::optional<int>(), std::optional<int>(11)}) {
       LodTableOptions o;
       o.metric = MetricChoice::Both;
       o.criterion = criterion;
       o.qp = qp;
-      const LodTable t = build_lod_table(mesh, o);
-      ASSERT_GE(t.levels.size(), 4u);
-      EXPECT_EQ(t.levels[0].swap_distance, 0.0);
-      for (std::size_t i = 1; i < t.levels.size(); ++i) {
-        const LodRow& r = t.levels[i];
-        EXPECT_GE(r.swap_distance, t.levels[i - 1].swap_distance);
-        EXPECT_LT(r.faces, t.levels[i - 1].faces);
-        if (r.swap_distance > 0.0) {
-          ASSERT_TRUE(r.jod_at_swap);
-          // At its own swap distance the level is within its budget (up to the inverse's rounding).
-          EXPECT_GE(*r.jod_at_swap, -r.budget - 1e-6) << "level " << i;
-          ASSERT_TRUE(r.screen_fraction);
-          EXPECT_LE(r.unity_transition_height, 1.0);
-          EXPECT_GT(r.unreal_screen_size, r.unity_transition_height * 0.99);
-        }
-      }
-      // The coarsest level needs distance: the demo mesh's 1/16 level is visibly different.
-      EXPECT_GT(t.levels.back().swap_distance, 0.0);
+      out.push_back({o, build_lod_table(demo_mesh(), o)});
     }
+  return out;
+}
+
+TEST(LodTable, SwapDistancesAreMonotoneAndHoldTheBudget) {
+  for (const auto& [o, t] : geometric_tables()) {
+    ASSERT_GE(t.levels.size(), 4u);
+    EXPECT_EQ(t.levels[0].swap_distance, 0.0);
+    for (std::size_t i = 1; i < t.levels.size(); ++i) {
+      const LodRow& r = t.levels[i];
+      EXPECT_GE(r.swap_distance, t.levels[i - 1].swap_distance);
+      EXPECT_LT(r.faces, t.levels[i - 1].faces);
+      if (r.swap_distance > 0.0) {
+        ASSERT_TRUE(r.jod_at_swap);
+        // At its own swap distance the level is within its budget (up to the inverse's rounding).
+        EXPECT_GE(*r.jod_at_swap, -r.budget - 1e-6) << "level " << i;
+        ASSERT_TRUE(r.screen_fraction);
+        EXPECT_LE(r.unity_transition_height, 1.0);
+        EXPECT_GT(r.unreal_screen_size, r.unity_transition_height * 0.99);
+      }
+    }
+    // The coarsest level needs distance: the demo mesh's 1/16 level is visibly different.
+    EXPECT_GT(t.levels.back().swap_distance, 0.0);
+  }
 }
 
 TEST(LodTable, QpAutoPicksAQpPerLevel) {
@@ -61,40 +78,32 @@ TEST(LodTable, QpAutoPicksAQpPerLevel) {
 }
 
 // The cumulative criterion's promise: level i swaps in at the SMALLEST distance where JOD(L0 -> Li)
-// >= -i*delta (step: JOD(L(i-1) -> Li) >= -delta). A distance that is too far would pass a check at the swap
-// alone, so every level's JOD is scanned over 400 distances below its swap: none of them may hold the budget,
-// unless the level is held back by the previous level's swap (distances never decrease).
+// >= -i*delta (step: JOD(L(i-1) -> Li) >= -delta). A distance that is too far would pass a check at the
+// swap alone, so every level's JOD is scanned over 400 distances below its swap: none of them may hold the
+// budget, unless the level is held back by the previous level's swap (distances never decrease).
 TEST(LodTable, GeometricSwapIsTheSmallestDistanceThatHoldsTheBudget) {
-  DemoMeshOptions d;
-  d.subdivisions = 4;
-  const Mesh mesh = make_demo_mesh(d);
-  for (SwapCriterion criterion : {SwapCriterion::Cumulative, SwapCriterion::Step})
-    for (std::optional<int> qp : {std::optional<int>(), std::optional<int>(11)}) {
-      LodTableOptions o;
-      o.metric = MetricChoice::Both;
-      o.criterion = criterion;
-      o.qp = qp;
-      const LodTable t = build_lod_table(mesh, o);
-      std::size_t checked = 0;
-      for (std::size_t i = 1; i < t.levels.size(); ++i) {
-        const LodRow& r = t.levels[i];
-        const retarget::CandidateKind kind = candidate_kind(r.faces, mesh.num_faces(), r.qp > 0);
-        auto jod_at = [&](double distance) {
-          return judge(r.metrics, kind, o.viewing.at_distance(distance, t.me), o.distance_model).jod;
-        };
-        ASSERT_GT(r.swap_distance, 0.0);
-        EXPECT_GE(jod_at(r.swap_distance), -r.budget - 1e-9) << "level " << i;
-        if (r.swap_distance <= t.levels[i - 1].swap_distance) continue;  // held back by the level before
-        const double from = r.swap_distance / 8.0;
-        for (int k = 0; k < 400; ++k) {
-          const double distance = from * std::pow(r.swap_distance * (1 - 1e-9) / from, k / 399.0);
-          EXPECT_LT(jod_at(distance), -r.budget) << "level " << i << " already holds its budget at "
-                                                 << distance << ", closer than its swap " << r.swap_distance;
-        }
-        ++checked;
+  const Mesh& mesh = demo_mesh();
+  for (const auto& [o, t] : geometric_tables()) {
+    std::size_t checked = 0;
+    for (std::size_t i = 1; i < t.levels.size(); ++i) {
+      const LodRow& r = t.levels[i];
+      const retarget::CandidateKind kind = candidate_kind(r.faces, mesh.num_faces(), r.qp > 0);
+      auto jod_at = [&](double distance) {
+        return judge(r.metrics, kind, o.viewing.at_distance(distance, t.me), o.distance_model).jod;
+      };
+      ASSERT_GT(r.swap_distance, 0.0);
+      EXPECT_GE(jod_at(r.swap_distance), -r.budget - 1e-9) << "level " << i;
+      if (r.swap_distance <= t.levels[i - 1].swap_distance) continue;  // held back by the level before
+      const double from = r.swap_distance / 8.0;
+      for (int k = 0; k < 400; ++k) {
+        const double distance = from * std::pow(r.swap_distance * (1 - 1e-9) / from, k / 399.0);
+        EXPECT_LT(jod_at(distance), -r.budget) << "level " << i << " already holds its budget at " << distance
+                                               << ", closer than its swap " << r.swap_distance;
       }
-      EXPECT_GE(checked, 1u) << to_string(criterion) << " qp " << qp.value_or(0);
+      ++checked;
     }
+    EXPECT_GE(checked, 1u) << to_string(o.criterion) << " qp " << o.qp.value_or(0);
+  }
 }
 
 // The rendered JOD (the default): where a level swaps in, ColorVideoVDP on the level drawn at that
