@@ -7,6 +7,7 @@
 #include <stdexcept>
 
 #include "retarget/model.h"
+#include "tuner/search.h"
 
 namespace jt::tuner {
 
@@ -178,7 +179,9 @@ class RenderedJudge : public SwapJudge {
     std::size_t reference = kOriginal;  // index into references_, or the original
   };
 
-  bool holds(std::size_t id, double budget, double distance) { return jod_at(id, distance) >= -budget; }
+  bool holds(std::size_t id, double budget, double distance) {
+    return within_budget(jod_at(id, distance), kNaN, budget, std::nullopt);
+  }
 
   // A shipped level used as a reference (the step criterion) gets one scene, whichever level asks.
   std::size_t reference_id(const ShippedLevel* level) {

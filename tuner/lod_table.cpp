@@ -12,6 +12,7 @@
 
 #include "core/file_bytes.h"
 #include "core/mesh_io.h"
+#include "tuner/search.h"
 
 namespace jt::tuner {
 
@@ -109,10 +110,12 @@ PlacedLevels place_auto_qp(const LodTableOptions& o, const CandidateSource& sour
     std::size_t pick = tries.size(), fallback = 0;
     double fallback_cost = std::numeric_limits<double>::infinity();
     for (std::size_t k = 0; k < tries.size(); ++k) {
-      const double cost = i == 0 ? -judge.jod_nearest(ids[k]) - o.threshold
-                                 : judge.shortfall(ids[k], budget_of(o, i), target);
-      const bool ok =
-          cost <= 0.0 && appearance_within(judge.values(ids[k]).appearance, o.appearance_threshold);
+      const double appearance = judge.values(ids[k]).appearance;
+      const double jod = i == 0 ? judge.jod_nearest(ids[k]) : 0.0;
+      const double cost = i == 0 ? -jod - o.threshold : judge.shortfall(ids[k], budget_of(o, i), target);
+      // Level 0 is judged at one view, by the budget rule itself; the others by where they swap in.
+      const bool ok = i == 0 ? within_budget(jod, appearance, o.threshold, o.appearance_threshold)
+                             : cost <= 0.0 && within_budget(0.0, appearance, 0.0, o.appearance_threshold);
       if (ok && (pick == tries.size() || tries[k].bytes() < tries[pick].bytes())) pick = k;
       if (cost < fallback_cost) {
         fallback_cost = cost;
