@@ -6,7 +6,7 @@ import numpy as np
 import pytest
 
 import jodtune
-from conftest import TUNE_OPTIONS, load_json, run_cli, sphere, torus, write_obj
+from conftest import TUNE_FLAGS, TUNE_OPTIONS, load_json, run_cli, sphere, torus, write_obj
 
 
 def without_timings(j):
@@ -54,7 +54,7 @@ def test_info_is_the_cli_object(tmp_path):
 def test_tune_is_the_cli_report(tmp_path):
     mesh = tmp_path / "s.obj"
     write_obj(mesh, *sphere(30, 40, bumps=0.05))
-    run_cli("tune", mesh, "--qp", "8:12", "--ratios", "1,0.5", "--visual-angle", "12", "--quiet",
+    run_cli("tune", mesh, *TUNE_FLAGS, "--visual-angle", "12", "--quiet",
             "--report", tmp_path / "cli.json", "--out", tmp_path / "cli.glb")
     got = jodtune.tune(mesh, out=tmp_path / "py.glb", report=tmp_path / "py.json", visual_angle=12,
                        **TUNE_OPTIONS)
