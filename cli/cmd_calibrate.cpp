@@ -11,11 +11,15 @@
 
 #include "cli/command_registry.h"
 #include "tuner/calibrate.h"
+#include "tuner/defaults.h"
 
 namespace {
 
 struct Args {
-  std::string dir, out, cv_dir, ratios = "1,0.5,0.25,0.125", qp = "7,9,11,13", display = "standard_fhd";
+  std::string dir, out, cv_dir;
+  std::string ratios = jt::tuner::format_ratio_list(jt::tuner::CalibrateOptions{}.ratios);
+  std::string qp = jt::tuner::format_qp_list(jt::tuner::CalibrateOptions{}.qps);
+  std::string display = jt::tuner::RenderedOptions{}.viewing.display.name;
   int views = jt::render::kDefaultViews;
   double visual_angle = jt::retarget::kReferenceAngleDeg;
   bool json = false, quiet = false;

@@ -30,16 +30,22 @@ std::string read_file_bytes(const std::string& path) {
   return bytes;
 }
 
+namespace {
+// A hidden name beside `target` that no other process picks: .<name>.<tag><pid>-<random>.
+std::filesystem::path hidden_sibling(const std::filesystem::path& target, const char* tag) {
+  std::random_device rd;
+  return target.parent_path() / ("." + target.filename().string() + "." + tag + std::to_string(::getpid()) +
+                                 "-" + std::to_string(rd() & 0xffffff));
+}
+}  // namespace
+
 void check_output_path(const std::string& path) {
   namespace fs = std::filesystem;
   const fs::path target(path);
   if (target.filename().empty()) throw MeshIoError(path + ": not a file name");
   std::error_code ec;
   if (fs::is_directory(target, ec)) throw MeshIoError(path + ": cannot write: it is a folder");
-  std::random_device rd;
-  const fs::path probe =
-      target.parent_path() / ("." + target.filename().string() + ".probe" + std::to_string(::getpid()) + "-" +
-                              std::to_string(rd() & 0xffffff));
+  const fs::path probe = hidden_sibling(target, "probe");
   std::FILE* f = std::fopen(probe.c_str(), "wb");
   if (!f) throw MeshIoError(path + ": cannot write: " + std::strerror(errno));
   std::fclose(f);
@@ -57,10 +63,7 @@ void write_file_atomically(const std::string& path, const std::function<void(std
   namespace fs = std::filesystem;
   const fs::path target(path);
   if (target.filename().empty()) throw MeshIoError(path + ": not a file name");
-  std::random_device rd;
-  const fs::path temp =
-      target.parent_path() / ("." + target.filename().string() + ".tmp" + std::to_string(::getpid()) + "-" +
-                              std::to_string(rd() & 0xffffff));
+  const fs::path temp = hidden_sibling(target, "tmp");
   std::FILE* f = std::fopen(temp.c_str(), "wb");
   if (!f) throw MeshIoError(path + ": cannot write: " + std::strerror(errno));
   try {

@@ -115,7 +115,7 @@ PlacedLevels place_auto_qp(const LodTableOptions& o, const CandidateSource& sour
       const double cost = i == 0 ? -jod - o.threshold : judge.shortfall(ids[k], budget_of(o, i), target);
       // Level 0 is judged at one view, by the budget rule itself; the others by where they swap in.
       const bool ok = i == 0 ? within_budget(jod, appearance, o.threshold, o.appearance_threshold)
-                             : cost <= 0.0 && within_budget(0.0, appearance, 0.0, o.appearance_threshold);
+                             : cost <= 0.0 && appearance_within(appearance, o.appearance_threshold);
       if (ok && (pick == tries.size() || tries[k].bytes() < tries[pick].bytes())) pick = k;
       if (cost < fallback_cost) {
         fallback_cost = cost;

@@ -34,6 +34,11 @@ std::string to_string(MetricChoice choice) {
 ReferenceScorer::ReferenceScorer(const Mesh& reference, MetricChoice choice,
                                  std::optional<metric::Shading> shading)
     : choice_(choice), shading_(shading) {
+  // Under the rendered JOD (the default) without a shading there is nothing to prepare: skip the
+  // copy of the whole mesh.
+  const bool geometric =
+      choice == MetricChoice::Both || choice == MetricChoice::Msdm2 || choice == MetricChoice::Fmpd;
+  if (!geometric && !shading) return;
   const Mesh geometry = reference.geometry_only();
   if (choice == MetricChoice::Both || choice == MetricChoice::Msdm2)
     msdm2_ = std::make_unique<metric::Msdm2Reference>(geometry);
