@@ -135,7 +135,7 @@ Accelerator::~Accelerator() {
   if (scene) rtcReleaseScene(scene);
 }
 
-void build_accelerator(Scene& s) {
+std::shared_ptr<const Accelerator> build_accelerator(const Scene& s) {
   auto acc = std::make_shared<Accelerator>();
   acc->vertices.reserve(3 * s.positions.size() + 1);
   for (const Eigen::Vector3f& p : s.positions)
@@ -166,7 +166,13 @@ void build_accelerator(Scene& s) {
   add_geometry(*acc, s.first_alpha, s.triangles.size() - s.first_alpha, 2);
   rtcCommitScene(acc->scene);
   check("build its acceleration structure");
-  s.accel = std::move(acc);
+  return acc;
+}
+
+const Accelerator& ray_accelerator(const Scene& s) {
+  if (!s.accel) throw std::invalid_argument("render: the scene has no acceleration structure");
+  std::call_once(s.accel->built, [&] { s.accel->accel = build_accelerator(s); });
+  return *s.accel->accel;
 }
 
 void intersect(const Accelerator& accel, RTCRayHit* rays, unsigned n, BlendLayers* layers) {

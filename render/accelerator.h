@@ -11,6 +11,7 @@
 #include <cmath>
 #include <cstdint>
 #include <memory>
+#include <mutex>
 #include <vector>
 
 #include "render/scene.h"
@@ -85,8 +86,17 @@ inline ExactHit exact_hit(const Eigen::Vector3d& p0, const Eigen::Vector3d& p1, 
   return h;
 }
 
-// Builds s.accel. Throws std::runtime_error when Embree fails (out of memory).
-void build_accelerator(Scene& s);
+// Builds the structure over s's triangles. Throws std::runtime_error when Embree fails (out of memory).
+std::shared_ptr<const Accelerator> build_accelerator(const Scene& s);
+
+struct AcceleratorSlot {
+  std::once_flag built;
+  std::shared_ptr<const Accelerator> accel;
+};
+
+// The scene's structure, built on the first call (thread-safe: concurrent first calls build it
+// once). Throws std::invalid_argument for a scene build_scene did not make.
+const Accelerator& ray_accelerator(const Scene& s);
 
 // Closest hits of `n` rays; single-sided triangles seen from behind are passed through, as glTF's
 // back-face culling asks, and so are MASK hits whose alpha is below the cutoff (glTF 2.0 §3.9.4).

@@ -225,59 +225,81 @@ inline void scan_row(const ScanTriangle& t, int a0, int a1, double py, double* d
   }
 }
 
-}  // namespace
-
-Visibility rasterize(const Scene& scene, const Camera& cam, int samples_per_side) {
-  const int ss = samples_per_side;
+void check_arguments(const Camera& cam, int ss) {
   if (ss < 1 || ss > 8) throw std::invalid_argument("render: samples_per_side must be 1..8");
   if (cam.width < 1 || cam.height < 1 || cam.width > 16384 || cam.height > 16384)
     throw std::invalid_argument("render: image size must be 1..16384 pixels a side");
-  Visibility vis;
-  vis.width = cam.width;
-  vis.height = cam.height;
-  vis.samples_per_side = ss;
-  vis.triangle.assign(std::size_t(cam.width) * std::size_t(cam.height) * std::size_t(ss) * std::size_t(ss),
-                      Visibility::kNone);
+}
+
+}  // namespace
+
+void rasterize_tiles(const Scene& scene, const Camera& cam, int samples_per_side,
+                     const std::function<void(const SampleTile&)>& each_tile) {
+  const int ss = samples_per_side;
+  check_arguments(cam, ss);
 
   const Projector proj(cam, ss);
   const std::vector<ScanTriangle> tris = prepare(scene, cam, proj);
   const Bins bins = bin(tris, proj, ss);
   const int ts = bins.tile_samples;
-  // One depth buffer per thread, reused tile after tile: no allocation per tile or sample.
-  tbb::enumerable_thread_specific<std::vector<double>> depth_buffers(
-      [ts] { return std::vector<double>(std::size_t(ts) * std::size_t(ts)); });
-  tbb::enumerable_thread_specific<std::vector<std::uint32_t>> id_buffers(
-      [ts] { return std::vector<std::uint32_t>(std::size_t(ts) * std::size_t(ts)); });
+  // One depth and id buffer per thread, reused tile after tile: no allocation per tile or sample.
+  struct TileBuffers {
+    std::vector<double> depth;
+    std::vector<std::uint32_t> ids;
+  };
+  tbb::enumerable_thread_specific<TileBuffers> buffers([ts] {
+    const std::size_t n = std::size_t(ts) * std::size_t(ts);
+    return TileBuffers{std::vector<double>(n), std::vector<std::uint32_t>(n)};
+  });
 
   const int tiles = bins.tiles_x * bins.tiles_y;
   tbb::parallel_for(0, tiles, [&](int tile) {
     const int tx = tile % bins.tiles_x, ty = tile / bins.tiles_x;
     const int a_lo = tx * ts, b_lo = ty * ts;
     const int a_hi = std::min(a_lo + ts, proj.columns()) - 1, b_hi = std::min(b_lo + ts, proj.rows()) - 1;
-    std::vector<double>& depth = depth_buffers.local();
-    std::vector<std::uint32_t>& ids = id_buffers.local();
-    std::fill(depth.begin(), depth.end(), -std::numeric_limits<double>::infinity());
-    std::fill(ids.begin(), ids.end(), Visibility::kNone);
+    TileBuffers& buf = buffers.local();
+    const bool empty = bins.first[std::size_t(tile)] == bins.first[std::size_t(tile) + 1];
+    if (!empty) std::fill(buf.depth.begin(), buf.depth.end(), -std::numeric_limits<double>::infinity());
+    std::fill(buf.ids.begin(), buf.ids.end(), Visibility::kNone);
     for (std::size_t k = bins.first[std::size_t(tile)]; k < bins.first[std::size_t(tile) + 1]; ++k) {
       const ScanTriangle& t = tris[bins.items[k]];
       const int a0 = std::max(t.a0, a_lo), a1 = std::min(t.a1, a_hi);
       const int b0 = std::max(t.b0, b_lo), b1 = std::min(t.b1, b_hi);
       for (int b = b0; b <= b1; ++b) {
         const std::size_t row = std::size_t(b - b_lo) * std::size_t(ts) + std::size_t(a0 - a_lo);
-        scan_row(t, a0, a1, b + 0.5, depth.data() + row, ids.data() + row);
+        scan_row(t, a0, a1, b + 0.5, buf.depth.data() + row, buf.ids.data() + row);
       }
     }
-    // Into the pixel-major layout, a tile row of pixels at a time.
-    const std::size_t s = std::size_t(ss);
-    for (int b = b_lo; b <= b_hi; ++b) {
-      const std::size_t y = std::size_t(b / ss), j = std::size_t(b % ss);
-      const std::uint32_t* src = ids.data() + std::size_t(b - b_lo) * std::size_t(ts);
-      for (int x = a_lo / ss; x <= a_hi / ss; ++x) {
-        std::uint32_t* dst =
-            vis.triangle.data() + ((y * std::size_t(vis.width) + std::size_t(x)) * s + j) * s;
-        for (std::size_t i = 0; i < s; ++i) dst[i] = *src++;
-      }
-    }
+    SampleTile out;
+    out.x0 = a_lo / ss;
+    out.y0 = b_lo / ss;
+    out.x1 = (a_hi + 1) / ss;
+    out.y1 = (b_hi + 1) / ss;
+    out.samples_per_side = ss;
+    out.ids = buf.ids.data();
+    out.stride = std::size_t(ts);
+    out.empty = empty;
+    each_tile(out);
+  });
+}
+
+Visibility rasterize(const Scene& scene, const Camera& cam, int samples_per_side) {
+  const int ss = samples_per_side;
+  Visibility vis;
+  vis.width = cam.width;
+  vis.height = cam.height;
+  vis.samples_per_side = ss;
+  check_arguments(cam, ss);
+  vis.triangle.resize(std::size_t(cam.width) * std::size_t(cam.height) * std::size_t(ss) * std::size_t(ss));
+  rasterize_tiles(scene, cam, ss, [&](const SampleTile& tile) {
+    for (int y = tile.y0; y < tile.y1; ++y)
+      for (int x = tile.x0; x < tile.x1; ++x)
+        for (int j = 0; j < ss; ++j)
+          for (int i = 0; i < ss; ++i)
+            vis.triangle[((std::size_t(y) * std::size_t(vis.width) + std::size_t(x)) * std::size_t(ss) +
+                          std::size_t(j)) *
+                             std::size_t(ss) +
+                         std::size_t(i)] = tile.at(x, y, i, j);
   });
   return vis;
 }

@@ -20,7 +20,9 @@
 // ray would hit but a sliver of 1e-6 of the view distance.
 #pragma once
 
+#include <cstddef>
 #include <cstdint>
+#include <functional>
 #include <vector>
 
 #include "render/camera.h"
@@ -43,5 +45,24 @@ struct Visibility {
 
 // Throws std::invalid_argument on a camera or sample count the renderer would refuse.
 Visibility rasterize(const Scene& scene, const Camera& camera, int samples_per_side);
+
+// The resolved samples of one tile of pixels, [x0, x1) x [y0, y1): the triangle seen by sub-sample
+// (i, j) of pixel (x, y) is at(x, y, i, j). Valid only during the call it is handed to.
+struct SampleTile {
+  int x0 = 0, y0 = 0, x1 = 0, y1 = 0, samples_per_side = 1;
+  const std::uint32_t* ids = nullptr;  // rows of sample ids from the tile's first sample
+  std::size_t stride = 0;              // ids per sample row
+  bool empty = false;                  // no triangle reaches the tile: every id is Visibility::kNone
+  std::uint32_t at(int x, int y, int i, int j) const {
+    const int s = samples_per_side;
+    return ids[std::size_t((y - y0) * s + j) * stride + std::size_t((x - x0) * s + i)];
+  }
+};
+
+// The same visibility, handed over a tile at a time as each tile is resolved (concurrently, from
+// TBB's threads), so a renderer can shade it while it is in cache and no image-sized buffer of
+// samples is ever allocated. Every pixel of the image is in exactly one tile.
+void rasterize_tiles(const Scene& scene, const Camera& camera, int samples_per_side,
+                     const std::function<void(const SampleTile&)>& each_tile);
 
 }  // namespace jt::render

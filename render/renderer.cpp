@@ -13,6 +13,7 @@
 #include "core/image_codec.h"
 #include "render/accelerator.h"
 #include "render/dfg.h"
+#include "render/rasterizer.h"
 
 namespace jt::render {
 namespace {
@@ -175,11 +176,28 @@ struct SrgbEncoder {
       }
       threshold[k] = hi;
     }
+    fill_buckets();
   }
-  std::uint8_t operator()(float linear) const {
+  // bucket[b]: the code of linear value b / kBuckets. The steepest stretch of the curve (255 x 12.92
+  // codes per unit near black) moves under one code per bucket, so a value's code is its bucket's
+  // or a step or two above it: the same answer as a search over all 256 thresholds, in a few
+  // comparisons instead of eight dependent ones (this runs three times per pixel).
+  static constexpr int kBuckets = 8192;
+  std::uint8_t bucket[kBuckets + 1];
+  void fill_buckets() {
+    for (int b = 0; b <= kBuckets; ++b) bucket[b] = search(float(b) / kBuckets);
+  }
+  std::uint8_t search(float linear) const {
     int k = 0;
     for (int step = 128; step > 0; step >>= 1)
       if (threshold[k + step] <= linear) k += step;
+    return std::uint8_t(k);
+  }
+  std::uint8_t operator()(float linear) const {
+    if (!(linear > 0.f)) return search(linear);  // negative, zero or NaN: as the search answers
+    if (linear >= 1.f) return search(linear);
+    int k = bucket[int(linear * kBuckets)];
+    while (k < 255 && threshold[k + 1] <= linear) ++k;
     return std::uint8_t(k);
   }
 };
@@ -203,7 +221,7 @@ void check_arguments(const Scene& scene, const Camera& cam, int ss) {
   if (ss < 1 || ss > 8) throw std::invalid_argument("render: samples_per_side must be 1..8");
   if (cam.width < 1 || cam.height < 1 || cam.width > 16384 || cam.height > 16384)
     throw std::invalid_argument("render: image size must be 1..16384 pixels a side");
-  if (!scene.accel) throw std::invalid_argument("render: the scene has no acceleration structure");
+  if (!scene.accel) throw std::invalid_argument("render: the scene was not made by build_scene");
 }
 
 // Per-thread buffers for one tile's rays, reused tile after tile: no allocation in the pixel loop.
@@ -219,7 +237,8 @@ template <typename PixelFn>
 void trace_image(const Scene& scene, const Camera& cam, int ss, const PixelFn& pixel) {
   const int tiles_x = (cam.width + kTile - 1) / kTile, tiles_y = (cam.height + kTile - 1) / kTile;
   const std::size_t max_rays = std::size_t(kTile) * kTile * std::size_t(ss) * std::size_t(ss);
-  const bool blend = scene.accel->has_blend;
+  const Accelerator& accel = ray_accelerator(scene);
+  const bool blend = accel.has_blend;
   tbb::enumerable_thread_specific<TileRays> buffers([max_rays, blend] {
     TileRays t;
     t.rays.resize(max_rays);
@@ -257,7 +276,7 @@ void trace_image(const Scene& scene, const Camera& cam, int ss, const PixelFn& p
               if (blend) buf.layers[n].clear();
               ++n;
             }
-      intersect(*scene.accel, buf.rays.data(), n, blend ? buf.layers.data() : nullptr);
+      intersect(accel, buf.rays.data(), n, blend ? buf.layers.data() : nullptr);
       unsigned k = 0;
       for (int y = y0; y < y1; ++y)
         for (int x = x0; x < x1; ++x, k += per_pixel)
@@ -277,6 +296,102 @@ int layers_in_front(const RTCRayHit& r, const BlendLayers& l) {
 V3 clamp01(const V3& c) { return c.cwiseMax(0.f).cwiseMin(1.f); }
 V3 encode_srgb(const V3& c) { return {linear_to_srgb(c.x()), linear_to_srgb(c.y()), linear_to_srgb(c.z())}; }
 V3 decode_srgb(const V3& c) { return {srgb_to_linear(c.x()), srgb_to_linear(c.y()), srgb_to_linear(c.z())}; }
+
+void store_pixel(RgbImage& img, const SrgbEncoder& encode, int x, int y, const V3& linear) {
+  std::uint8_t* px = img.rgb.data() + 3 * (std::size_t(y) * std::size_t(img.width) + std::size_t(x));
+  px[0] = encode(linear.x());
+  px[1] = encode(linear.y());
+  px[2] = encode(linear.z());
+}
+
+// The ray through sub-pixel point (x + fx, y + fy) of the view, in float as the ray caster
+// generates it, then widened: the rasterized and ray-cast paths shade from identical rays.
+Eigen::Vector3d ray_direction(const Camera& cam, double px, double py) {
+  const double sx = px / cam.width * 2.0 - 1.0, sy = 1.0 - py / cam.height * 2.0;
+  const Eigen::Vector3d d = cam.forward + sx * cam.tan_half_x * cam.right + sy * cam.tan_half_y * cam.up;
+  return d.cast<float>().cast<double>();
+}
+
+// Opaque scenes: visibility by z-buffer (render/rasterizer.h) at the ray caster's sample points,
+// then each pixel shades each triangle it sees once, at the centroid of the samples that triangle
+// covers (inside the triangle, as the samples are: what MSAA's centroid sampling does), weighted
+// by their number. Interior pixels cost one shading instead of samples_per_side^2. Each pixel's
+// clamped linear colours are averaged and encoded as the ray-cast path does.
+void render_rasterized(const Scene& scene, const Camera& cam, int ss, const ViewLights& lights, const V3& bg,
+                       const Eigen::Vector3d& eye, RgbImage& img) {
+  constexpr int kMaxSamples = 64;  // 8 x 8, the most RenderSettings allows
+  const int n = ss * ss;
+  const float inv_n = 1.f / float(n);
+  const SrgbEncoder& encode = encoder();
+  auto store = [&](int x, int y, const V3& linear) { store_pixel(img, encode, x, y, linear); };
+  // The background pixel, encoded once: most of a view is background.
+  const std::uint8_t bg_bytes[3] = {encode(bg.x()), encode(bg.y()), encode(bg.z())};
+
+  rasterize_tiles(scene, cam, ss, [&](const SampleTile& tile) {
+    std::uint32_t seen[kMaxSamples];
+    int count[kMaxSamples];
+    double sum_i[kMaxSamples], sum_j[kMaxSamples];
+    if (tile.empty) {
+      for (int y = tile.y0; y < tile.y1; ++y)
+        for (int x = tile.x0; x < tile.x1; ++x) {
+          std::uint8_t* px = img.rgb.data() + 3 * (std::size_t(y) * std::size_t(img.width) + std::size_t(x));
+          px[0] = bg_bytes[0], px[1] = bg_bytes[1], px[2] = bg_bytes[2];
+        }
+      return;
+    }
+    for (int y = tile.y0; y < tile.y1; ++y)
+      for (int x = tile.x0; x < tile.x1; ++x) {
+        const std::uint32_t first = tile.at(x, y, 0, 0);
+        bool uniform = true;
+        for (int j = 0; j < ss && uniform; ++j)
+          for (int i = 0; i < ss; ++i)
+            if (tile.at(x, y, i, j) != first) {
+              uniform = false;
+              break;
+            }
+        if (uniform) {
+          // One surface (or none) under every sample: their centroid is the pixel's centre.
+          if (first == Visibility::kNone) {
+            std::uint8_t* px =
+                img.rgb.data() + 3 * (std::size_t(y) * std::size_t(img.width) + std::size_t(x));
+            px[0] = bg_bytes[0], px[1] = bg_bytes[1], px[2] = bg_bytes[2];
+          } else {
+            const Eigen::Vector3d d = ray_direction(cam, x + 0.5, y + 0.5);
+            store(x, y, clamp01(shade(scene, lights, eye, d, first, 1.f / 3, 1.f / 3)));
+          }
+          continue;
+        }
+        int distinct = 0;
+        for (int j = 0; j < ss; ++j)
+          for (int i = 0; i < ss; ++i) {
+            const std::uint32_t id = tile.at(x, y, i, j);
+            int k = 0;
+            while (k < distinct && seen[k] != id) ++k;
+            if (k == distinct) {
+              seen[k] = id;
+              count[k] = 0;
+              sum_i[k] = sum_j[k] = 0;
+              ++distinct;
+            }
+            ++count[k];
+            sum_i[k] += i + 0.5;
+            sum_j[k] += j + 0.5;
+          }
+        V3 sum = V3::Zero();
+        for (int k = 0; k < distinct; ++k) {
+          if (seen[k] == Visibility::kNone) {
+            sum += float(count[k]) * bg;
+            continue;
+          }
+          const double fx = sum_i[k] / (count[k] * ss), fy = sum_j[k] / (count[k] * ss);
+          const Eigen::Vector3d d = ray_direction(cam, x + fx, y + fy);
+          // Barycentrics come from exact_hit; (1/3, 1/3) is only its fallback for a degenerate triangle.
+          sum += float(count[k]) * clamp01(shade(scene, lights, eye, d, seen[k], 1.f / 3, 1.f / 3));
+        }
+        store(x, y, sum * inv_n);
+      }
+  });
+}
 
 }  // namespace
 
@@ -299,6 +414,12 @@ RgbImage render(const Scene& scene, const Camera& cam, const RenderSettings& set
   const Eigen::Vector3d eye = cam.eye.cast<float>().cast<double>();
   const float inv_n = 1.f / float(ss * ss);
   const SrgbEncoder& encode = encoder();
+  auto store = [&](int x, int y, const V3& linear) { store_pixel(img, encode, x, y, linear); };
+  if (!settings.ray_cast && scene.first_alpha == scene.triangles.size()) {
+    render_rasterized(scene, cam, ss, lights, bg, eye, img);
+    return img;
+  }
+  const Accelerator& accel = ray_accelerator(scene);
   trace_image(scene, cam, ss, [&](int x, int y, const RTCRayHit* rays, const BlendLayers* layers) {
     Eigen::Vector3f sum = Eigen::Vector3f::Zero();
     for (int q = 0; q < ss * ss; ++q) {
@@ -309,8 +430,8 @@ RgbImage render(const Scene& scene, const Camera& cam, const RenderSettings& set
       // framebuffer stores every sample.
       V3 c = r.hit.geomID == RTC_INVALID_GEOMETRY_ID
                  ? bg
-                 : clamp01(shade(scene, lights, eye, d, scene.accel->triangle(r.hit.geomID, r.hit.primID),
-                                 r.hit.u, r.hit.v));
+                 : clamp01(shade(scene, lights, eye, d, accel.triangle(r.hit.geomID, r.hit.primID), r.hit.u,
+                                 r.hit.v));
       const int front = layers ? layers_in_front(r, layers[q]) : 0;
       if (front > 0) {
         // Blended over what is behind, back to front, on sRGB-encoded values: three.js blends in
@@ -325,17 +446,14 @@ RgbImage render(const Scene& scene, const Camera& cam, const RenderSettings& set
       }
       sum += c;
     }
-    sum *= inv_n;
-    std::uint8_t* px = img.rgb.data() + 3 * (std::size_t(y) * std::size_t(img.width) + std::size_t(x));
-    px[0] = encode(sum.x());
-    px[1] = encode(sum.y());
-    px[2] = encode(sum.z());
+    store(x, y, sum * inv_n);
   });
   return img;
 }
 
 std::vector<std::int32_t> material_ids(const Scene& scene, const Camera& cam) {
   check_arguments(scene, cam, 1);
+  const Accelerator& accel = ray_accelerator(scene);
   std::vector<std::int32_t> ids(std::size_t(cam.width) * std::size_t(cam.height), -1);
   trace_image(scene, cam, 1, [&](int x, int y, const RTCRayHit* rays, const BlendLayers* layers) {
     const RTCRayHit& r = rays[0];
@@ -343,7 +461,7 @@ std::vector<std::int32_t> material_ids(const Scene& scene, const Camera& cam) {
     if (layers && layers_in_front(r, *layers) > 0)
       id = std::int32_t(scene.triangle_material[layers->triangle[0]]);
     else if (r.hit.geomID != RTC_INVALID_GEOMETRY_ID)
-      id = std::int32_t(scene.triangle_material[scene.accel->triangle(r.hit.geomID, r.hit.primID)]);
+      id = std::int32_t(scene.triangle_material[accel.triangle(r.hit.geomID, r.hit.primID)]);
     ids[std::size_t(y) * std::size_t(cam.width) + std::size_t(x)] = id;
   });
   return ids;

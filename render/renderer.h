@@ -89,8 +89,13 @@
 namespace jt::render {
 
 struct RenderSettings {
-  int samples_per_side = 2;  // 1..8; 2 (4 rays per pixel) keeps 1080p views of 100K triangles fast
+  int samples_per_side = 2;  // 1..8; 2 (4 samples per pixel) keeps 1080p views of 100K triangles fast
   Eigen::Vector3f background = {1, 1, 1};  // linear RGB
+  // Visibility of opaque scenes: false, by z-buffer (render/rasterizer.h), each pixel shading each
+  // triangle it sees once; true, by casting every sample's ray and shading every sample (the
+  // reference the rasterized path is tested against). Scenes with MASK or BLEND triangles are
+  // always ray cast: their visibility depends on the texture's alpha at every sample.
+  bool ray_cast = false;
 };
 
 // 8-bit sRGB, rows from the top, 3 bytes per pixel.

@@ -235,7 +235,7 @@ void finish(Scene& s, TriangleList& list, const std::string& name) {
   if (!std::isfinite(s.radius) || s.radius <= 0)
     throw MeshIoError(name + ": the drawn geometry has no extent");
   s.warnings.insert(s.warnings.begin(), s.materials->warnings.begin(), s.materials->warnings.end());
-  build_accelerator(s);
+  s.accel = std::make_shared<AcceleratorSlot>();
 }
 
 void append_primitive(Scene& s, TriangleList& list, const PrimitiveGeometry& g, const Eigen::Matrix4d& world,

@@ -36,7 +36,7 @@
 
 namespace jt::render {
 
-struct Accelerator;  // the ray caster's acceleration structure (render/accelerator.h)
+struct AcceleratorSlot;  // the ray caster's acceleration structure, built on demand (render/accelerator.h)
 
 // glTF 2.0 §3.9.4 alpha modes.
 enum class AlphaMode : std::uint8_t { Opaque, Mask, Blend };
@@ -112,7 +112,10 @@ struct Scene {
   Eigen::Vector3d center = Eigen::Vector3d::Zero();
   double radius = 0;
 
-  std::shared_ptr<const Accelerator> accel;  // built by build_scene over `triangles`
+  // The ray caster's structure over `triangles`, built the first time a ray is cast
+  // (ray_accelerator in render/accelerator.h): a rasterized render never needs it. Copies of the
+  // scene share it.
+  std::shared_ptr<AcceleratorSlot> accel;
 
   std::size_t num_triangles() const { return triangles.size(); }
 };

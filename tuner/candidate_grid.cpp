@@ -147,7 +147,8 @@ retarget::CandidateKind CandidateGrid::kind_of(std::size_t level) const {
   return candidate_kind((*levels_)[level].faces, original_faces_, /*quantized=*/true);
 }
 
-CandidateRecord CandidateGrid::score(const codecs::Encoded& encoded, retarget::CandidateKind kind) const {
+CandidateRecord CandidateGrid::score(const codecs::Encoded& encoded, retarget::CandidateKind kind,
+                                     const RenderedStop* stop) const {
   const auto start = std::chrono::steady_clock::now();
   CandidateRecord r;
   r.faces = encoded.decoded.num_faces();
@@ -157,7 +158,7 @@ CandidateRecord CandidateGrid::score(const codecs::Encoded& encoded, retarget::C
   r.bytes = options_.container == Container::Glb ? r.glb_bytes : r.drc_bytes;
   r.metrics = scorer_->measure(encoded.decoded);
   if (rendered_ && (options_.metric == MetricChoice::Cvvdp || options_.render_every))
-    r.rendered = rendered_->score(encoded);
+    r.rendered = rendered_->score(encoded, options_.metric == MetricChoice::Cvvdp ? stop : nullptr);
   if (options_.metric == MetricChoice::Cvvdp) {
     r.judgement.jod = r.rendered->jod;
     r.judgement.decided_metric = "cvvdp";
@@ -172,11 +173,24 @@ CandidateRecord CandidateGrid::score(const codecs::Encoded& encoded, retarget::C
   return r;
 }
 
+std::optional<RenderedStop> CandidateGrid::next_stop() const {
+  if (!rendered_ || !options_.rendered_stop_below) return std::nullopt;
+  RenderedStop stop;
+  stop.below_cvvdp = 10.0 + *options_.rendered_stop_below;
+  stop.order = view_order_;
+  return stop;
+}
+
 std::vector<double> CandidateGrid::evaluate(const std::vector<GridIndex>& batch) {
   const auto start = std::chrono::steady_clock::now();
+  if (rendered_ && view_order_.empty())
+    for (std::size_t k = 0; k < rendered_->cameras().size(); ++k) view_order_.push_back(k);
+  // One order for the whole batch, so what each candidate is judged on does not depend on which
+  // of the batch's candidates finished first.
+  const std::optional<RenderedStop> stop = next_stop();
   tbb::parallel_for(std::size_t(0), batch.size(), [&](std::size_t k) {
     const std::size_t i = at(batch[k]);
-    CandidateRecord r = score(encoded_[i], kind_of(batch[k].level));
+    CandidateRecord r = score(encoded_[i], kind_of(batch[k].level), stop ? &*stop : nullptr);
     r.level = batch[k].level;
     r.ratio = (*levels_)[batch[k].level].ratio;
     r.qp = options_.qps[batch[k].qp_index];
@@ -184,6 +198,14 @@ std::vector<double> CandidateGrid::evaluate(const std::vector<GridIndex>& batch)
     done_[i] = 1;
   });
   scoring_seconds += seconds_since(start);
+  // The next batch tries first the views that failed in this one (the last failure first): a view
+  // that shows one candidate's damage tends to show its neighbours'.
+  for (const auto& c : batch) {
+    const CandidateRecord& r = records_[at(c)];
+    if (!r.rendered || r.within_budget) continue;
+    const auto it = std::find(view_order_.begin(), view_order_.end(), r.rendered->worst_view);
+    if (it != view_order_.end()) std::rotate(view_order_.begin(), it, it + 1);
+  }
   std::vector<double> jods;
   for (const auto& c : batch) jods.push_back(records_[at(c)].judgement.jod);
   return jods;
@@ -220,9 +242,13 @@ const RenderedScore& CandidateGrid::render_candidate(const GridIndex& c) {
   if (!rendered_) throw std::logic_error("rendered JOD asked for without GridOptions::rendered");
   if (!evaluated(c)) throw std::logic_error("render_candidate: the candidate was not evaluated");
   CandidateRecord& r = records_[at(c)];
-  if (!r.rendered) {
+  // A judgement stopped at its first failing views is judged on all of them when asked for.
+  if (!r.rendered || r.rendered->stopped_early) {
     const auto start = std::chrono::steady_clock::now();
     r.rendered = rendered_->score(encoded_[at(c)]);
+    // Where it decides, the complete judgement replaces the bound (failing still: the bound was
+    // above every view's JOD).
+    if (options_.metric == MetricChoice::Cvvdp) r.judgement.jod = r.rendered->jod;
     scoring_seconds += seconds_since(start);
   }
   return *r.rendered;

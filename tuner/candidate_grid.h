@@ -39,6 +39,11 @@ struct GridOptions {
   // render_every is set (calibration), and otherwise only on request (tune --check cvvdp).
   std::optional<RenderedOptions> rendered;
   bool render_every = false;
+  // Set (tune sets it under the rendered JOD; rd, which draws every value, does not): a candidate
+  // whose rendered JOD decides stops being judged at its first views below this JOD, which then
+  // stands as an upper bound of its JOD (RenderedStop). The budget's answer is the same; a failing
+  // candidate is judged on fewer views. The grid tries first the view that failed last.
+  std::optional<double> rendered_stop_below;
   // Calibrated retargeting parameters (tune --params) instead of the shipped table.
   std::shared_ptr<const CalibratedParams> params;
 };
@@ -107,7 +112,10 @@ class CandidateGrid : public CandidateEvaluator {
  private:
   std::size_t at(const GridIndex& c) const { return c.level * options_.qps.size() + c.qp_index; }
   // Metrics and JOD of one decoded candidate; the caller fills in level, ratio and qp.
-  CandidateRecord score(const codecs::Encoded& encoded, retarget::CandidateKind kind) const;
+  CandidateRecord score(const codecs::Encoded& encoded, retarget::CandidateKind kind,
+                        const RenderedStop* stop = nullptr) const;
+  // The stopping rule for the next batch (null without rendered_stop_below).
+  std::optional<RenderedStop> next_stop() const;
   retarget::CandidateKind kind_of(std::size_t level) const;
 
   GridOptions options_;
@@ -123,6 +131,7 @@ class CandidateGrid : public CandidateEvaluator {
   std::vector<char> done_;
   std::unique_ptr<ReferenceScorer> scorer_;
   std::unique_ptr<RenderedScorer> rendered_;
+  std::vector<std::size_t> view_order_;  // the views in the order the next batch judges them
 };
 
 }  // namespace jt::tuner

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 
 namespace jt::tuner {
@@ -91,16 +92,38 @@ void RenderedScorer::prepare() {
   reference_seconds_ = seconds_since(start);
 }
 
-RenderedScore RenderedScorer::score_scene(const render::Scene& scene) const {
+RenderedScore RenderedScorer::score_scene(const render::Scene& scene, const RenderedStop* stop) const {
   const auto start = std::chrono::steady_clock::now();
   RenderedScore s;
-  s.view_cvvdp.resize(cameras_.size());
-  tbb::parallel_for(std::size_t(0), cameras_.size(), [&](std::size_t k) {
+  const std::size_t n = cameras_.size();
+  s.view_cvvdp.assign(n, std::numeric_limits<double>::quiet_NaN());
+  auto judge = [&](std::size_t k) {
     s.view_cvvdp[k] =
         references_[k].compare(to_cvvdp_image(render::render(scene, cameras_[k], options_.settings))).jod;
-  });
-  for (std::size_t k = 1; k < s.view_cvvdp.size(); ++k)
-    if (s.view_cvvdp[k] < s.view_cvvdp[s.worst_view]) s.worst_view = k;
+  };
+  if (!stop) {
+    tbb::parallel_for(std::size_t(0), n, judge);
+    s.views_judged = n;
+  } else {
+    if (stop->order.size() != n)
+      throw std::logic_error("rendered scorer: the stopping order must list every view");
+    for (std::size_t first = 0; first < n; first += RenderedStop::kViewsAtOnce) {
+      const std::size_t last = std::min(n, first + RenderedStop::kViewsAtOnce);
+      tbb::parallel_for(first, last, [&](std::size_t i) { judge(stop->order[i]); });
+      s.views_judged = last;
+      bool failed = false;
+      for (std::size_t i = first; i < last; ++i)
+        failed = failed || s.view_cvvdp[stop->order[i]] < stop->below_cvvdp;
+      if (failed) break;
+    }
+    s.stopped_early = s.views_judged < n;
+  }
+  bool any = false;
+  for (std::size_t k = 0; k < n; ++k) {
+    if (std::isnan(s.view_cvvdp[k])) continue;
+    if (!any || s.view_cvvdp[k] < s.view_cvvdp[s.worst_view]) s.worst_view = k;
+    any = true;
+  }
   s.cvvdp_jod = s.view_cvvdp[s.worst_view];
   // ColorVideoVDP can exceed 10 by rounding for identical images; the tuner's scale stops at 0.
   s.jod = std::min(0.0, s.cvvdp_jod - 10.0);
@@ -130,8 +153,8 @@ RenderedScore RenderedScorer::score_primitives(const std::vector<PrimitiveGeomet
   return score_scene(primitives_scene(primitives));
 }
 
-RenderedScore RenderedScorer::score(const codecs::Encoded& candidate) const {
-  return score_scene(candidate_scene(candidate));
+RenderedScore RenderedScorer::score(const codecs::Encoded& candidate, const RenderedStop* stop) const {
+  return score_scene(candidate_scene(candidate), stop);
 }
 
 render::Scene RenderedScorer::candidate_scene(const codecs::Encoded& candidate) const {

@@ -43,11 +43,25 @@ struct RenderedOptions {
 RenderedOptions rendered_at(RenderedOptions options, const ViewingSpec& viewing, double me);
 
 struct RenderedScore {
-  std::vector<double> view_cvvdp;  // ColorVideoVDP JOD of each view (10 = indistinguishable)
+  // ColorVideoVDP JOD of each view (10 = indistinguishable); NaN for a view not judged because an
+  // earlier one already fell below the stopping point (RenderedStop).
+  std::vector<double> view_cvvdp;
   std::size_t worst_view = 0;
-  double cvvdp_jod = 10;  // the worst view's
+  double cvvdp_jod = 10;  // the worst judged view's: when stopped early, an upper bound of the worst
   double jod = 0;         // cvvdp_jod - 10: the tuner's scale (<= 0)
-  double seconds = 0;     // rendering and comparing this candidate
+  std::size_t views_judged = 0;
+  bool stopped_early = false;  // some views were not judged
+  double seconds = 0;          // rendering and comparing this candidate
+};
+
+// Stopping a candidate's judgement at its first view that fails by enough: the worst view decides,
+// so once one view is below `below_cvvdp` no other can bring the candidate back. Views are judged
+// in `order` (every view once), kViewsAtOnce at a time in parallel, so which views a stopped
+// candidate was judged on depends on the order alone, not on threads or timing.
+struct RenderedStop {
+  static constexpr std::size_t kViewsAtOnce = 2;
+  double below_cvvdp = 0;
+  std::vector<std::size_t> order;
 };
 
 class RenderedScorer {
@@ -63,9 +77,9 @@ class RenderedScorer {
   // primitives, which are drawn as read).
   RenderedScore score_primitives(const std::vector<PrimitiveGeometry>& primitives) const;
   // Either, by what the scorer was built on: Encoded::primitives for assets, Encoded::decoded otherwise.
-  RenderedScore score(const codecs::Encoded& candidate) const;
-  // Any scene, seen from the reference's cameras.
-  RenderedScore score_scene(const render::Scene& scene) const;
+  RenderedScore score(const codecs::Encoded& candidate, const RenderedStop* stop = nullptr) const;
+  // Any scene, seen from the reference's cameras; every view, or until `stop` says.
+  RenderedScore score_scene(const render::Scene& scene, const RenderedStop* stop = nullptr) const;
 
   // The scene a candidate draws as, built once when it is scored from several scorers (LOD
   // tables judge one level at many distances).

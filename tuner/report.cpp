@@ -89,6 +89,7 @@ nlohmann::json candidate_json(const CandidateRecord& r) {
     c["rendered_jod"] = r.rendered->jod;
     c["rendered_view_cvvdp"] = r.rendered->view_cvvdp;
     c["rendered_worst_view"] = r.rendered->worst_view;
+    c["rendered_views_judged"] = r.rendered->views_judged;
     c["rendered_seconds"] = r.rendered->seconds;
   }
   c["seconds"] = r.seconds;
@@ -253,9 +254,10 @@ std::string tune_summary(const InputFacts& input, const TuneOptions& options, co
   // Under the rendered JOD the JOD above is the rendered one; say only which view decided.
   const bool rendered_decides = options.grid.metric == MetricChoice::Cvvdp;
   if (c.rendered) {
-    std::snprintf(buf, sizeof buf, "  %s%.3f (ColorVideoVDP, worst of %zu views: view %zu)\n",
-                  rendered_decides ? "rendered: " : "rendered JOD ", c.rendered->jod,
-                  c.rendered->view_cvvdp.size(), c.rendered->worst_view);
+    std::snprintf(buf, sizeof buf, "  %s%s%.3f (ColorVideoVDP, worst of %zu views: view %zu)\n",
+                  rendered_decides ? "rendered: " : "rendered JOD ",
+                  c.rendered->stopped_early ? "at most " : "", c.rendered->jod, c.rendered->views_judged,
+                  c.rendered->worst_view);
     out << buf;
   }
   if (std::isfinite(c.metrics.appearance)) {

@@ -69,6 +69,10 @@ TuneRun tune(const Mesh& mesh, const TuneOptions& options, std::unique_ptr<Candi
     grid_options.rendered = rendered_at(options.rendered, options.viewing, out.me);
     out.rendered = grid_options.rendered;
   }
+  // A candidate failing by more than the search's margin fails whatever its other views show, and
+  // the smart search infers from it as from a complete judgement (tuner/search.h).
+  if (grid_options.metric == MetricChoice::Cvvdp)
+    grid_options.rendered_stop_below = -(options.search.threshold + options.search.margin);
   run.grid = std::make_unique<CandidateGrid>(std::move(source), mesh, grid_options, out.viewing,
                                              options.search.threshold, options.search.appearance_threshold);
   CandidateGrid& grid = *run.grid;

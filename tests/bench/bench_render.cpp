@@ -8,6 +8,7 @@
 
 #include "core/gltf_asset.h"
 #include "core/primitives.h"
+#include "render/accelerator.h"
 #include "render/rasterizer.h"
 #include "render/renderer.h"
 #include "support/gltf_test_assets.h"
@@ -38,11 +39,19 @@ void BM_RenderTorus100K_1080p(benchmark::State& state) {
   const jt::render::Camera cam = hd_camera(scene, {30, 40});
   jt::render::RenderSettings settings;
   settings.samples_per_side = int(state.range(0));
+  settings.ray_cast = state.range(1) != 0;
+  jt::render::ray_accelerator(scene);  // built once, outside the timing, as a tune's scenes share it
   for (auto _ : state) benchmark::DoNotOptimize(jt::render::render(scene, cam, settings).rgb.data());
   state.counters["triangles"] = double(scene.num_triangles());
-  state.counters["rays"] = 1920.0 * 1080 * settings.samples_per_side * settings.samples_per_side;
+  state.counters["samples"] = 1920.0 * 1080 * settings.samples_per_side * settings.samples_per_side;
 }
-BENCHMARK(BM_RenderTorus100K_1080p)->Arg(2)->Arg(3)->Unit(benchmark::kMillisecond)->UseRealTime();
+// Second argument: 0 rasterized (the default), 1 ray cast (the reference path).
+BENCHMARK(BM_RenderTorus100K_1080p)
+    ->Args({2, 0})
+    ->Args({2, 1})
+    ->Args({3, 0})
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
 
 // textured_grid(224): 100,352 triangles with the checker texture, seen obliquely.
 void BM_RenderTexturedGrid100K_1080p(benchmark::State& state) {
@@ -50,10 +59,13 @@ void BM_RenderTexturedGrid100K_1080p(benchmark::State& state) {
   const jt::GltfAsset asset = jt::read_gltf_asset(jt::test::textured_grid(dir.path(), 224).path.string());
   const jt::render::Scene scene = jt::render::build_scene(asset);
   const jt::render::Camera cam = hd_camera(scene, {20, 10});
-  for (auto _ : state) benchmark::DoNotOptimize(jt::render::render(scene, cam).rgb.data());
+  jt::render::RenderSettings settings;
+  settings.ray_cast = state.range(0) != 0;
+  jt::render::ray_accelerator(scene);
+  for (auto _ : state) benchmark::DoNotOptimize(jt::render::render(scene, cam, settings).rgb.data());
   state.counters["triangles"] = double(scene.num_triangles());
 }
-BENCHMARK(BM_RenderTexturedGrid100K_1080p)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_RenderTexturedGrid100K_1080p)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 // Visibility alone: which triangle each sample sees, by z-buffer rasterization (render/rasterizer.h)
 // and by casting the same rays (what render() spends outside shading).
@@ -66,9 +78,16 @@ void BM_RasterizeTorus100K_1080p(benchmark::State& state) {
 BENCHMARK(BM_RasterizeTorus100K_1080p)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 void BM_BuildScene100K(benchmark::State& state) {
-  for (auto _ : state) benchmark::DoNotOptimize(jt::render::build_scene(torus(), "torus").accel.get());
+  for (auto _ : state) benchmark::DoNotOptimize(jt::render::build_scene(torus(), "torus").triangles.data());
 }
 BENCHMARK(BM_BuildScene100K)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+// What a ray-cast render adds to a scene before its first ray (a rasterized render skips it).
+void BM_BuildAccelerator100K(benchmark::State& state) {
+  const jt::render::Scene scene = jt::render::build_scene(torus(), "torus");
+  for (auto _ : state) benchmark::DoNotOptimize(jt::render::build_accelerator(scene).get());
+}
+BENCHMARK(BM_BuildAccelerator100K)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 void BM_RenderDuckDefaultView(benchmark::State& state) {
   const auto path = jt::test::shared_dir() / "assets" / "Duck.glb";

@@ -57,10 +57,10 @@ std::vector<std::uint32_t> ray_cast(const Scene& s, const Camera& cam, int ss) {
           r.ray.mask = 0xffffffffu;
           r.hit.geomID = RTC_INVALID_GEOMETRY_ID;
           r.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
-          jt::render::intersect(*s.accel, &r, 1);
+          jt::render::intersect(jt::render::ray_accelerator(s), &r, 1);
           out.push_back(r.hit.geomID == RTC_INVALID_GEOMETRY_ID
                             ? Visibility::kNone
-                            : s.accel->triangle(r.hit.geomID, r.hit.primID));
+                            : jt::render::ray_accelerator(s).triangle(r.hit.geomID, r.hit.primID));
         }
   return out;
 }
