@@ -1,2 +1,4 @@
-# Draco encoding/decoding and the .drc/.glb containers.
-jodtune_module(codecs DEPS jodtune_core draco::draco TBB::tbb)
+# Draco encoding/decoding and the .drc/.glb containers; image candidates through libvips.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(VIPS REQUIRED IMPORTED_TARGET vips-cpp)
+jodtune_module(codecs DEPS jodtune_core draco::draco TBB::tbb PkgConfig::VIPS)

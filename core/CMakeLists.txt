@@ -1,12 +1,14 @@
 # Mesh type, readers, writers, cleaning and topology facts shared by every module.
 # Draco is here because .glb/.gltf/.drc reading and writing go through Draco's own code.
-# libpng, libjpeg and libwebp decode the textures of glTF assets and write rendered views (image_codec).
+# libpng, libjpeg, libwebp and libheif (AVIF) decode the textures of glTF assets and write rendered
+# views (image_codec).
 find_package(PNG REQUIRED)
 find_package(JPEG REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(WEBP REQUIRED IMPORTED_TARGET libwebp)
+pkg_check_modules(HEIF REQUIRED IMPORTED_TARGET libheif)
 jodtune_module(core DEPS Eigen3::Eigen draco::draco CGAL::CGAL TBB::tbb nlohmann_json::nlohmann_json
-               PNG::PNG JPEG::JPEG PkgConfig::WEBP)
+               PNG::PNG JPEG::JPEG PkgConfig::WEBP PkgConfig::HEIF)
 
 # The display models (core/display_model.h): ColorVideoVDP's display_models.json, compiled in.
 set(display_models_json ${CMAKE_CURRENT_SOURCE_DIR}/data/display_models.json)

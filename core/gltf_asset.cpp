@@ -678,10 +678,10 @@ GltfAsset read(GltfAsset asset, std::string_view json_text, std::string_view bin
 }  // namespace
 
 bool is_supported_required_extension(const std::string& ext) {
-  static const char* const kExact[] = {"KHR_draco_mesh_compression", "KHR_mesh_quantization",
-                                       "KHR_texture_transform",      "KHR_texture_basisu",
-                                       "EXT_texture_webp",           "KHR_lights_punctual",
-                                       "EXT_mesh_gpu_instancing",    "KHR_materials_variants"};
+  static const char* const kExact[] = {
+      "KHR_draco_mesh_compression", "KHR_mesh_quantization",   "KHR_texture_transform",
+      "KHR_texture_basisu",         "EXT_texture_webp",        "EXT_texture_avif",
+      "KHR_lights_punctual",        "EXT_mesh_gpu_instancing", "KHR_materials_variants"};
   for (const char* k : kExact)
     if (ext == k) return true;
   return starts_with(ext, "KHR_materials_");

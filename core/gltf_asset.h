@@ -75,7 +75,7 @@ struct AssetSkin {
 
 struct AssetImage {
   std::string bytes;  // exactly as stored
-  std::string mime;   // from the header (image/png, image/jpeg, image/webp, image/ktx2)
+  std::string mime;   // from the header (image/png, image/jpeg, image/webp, image/avif, image/ktx2)
   std::uint32_t width = 0, height = 0;
   bool external = false;  // came from a file next to a .gltf
   // An external image's path relative to the .gltf's folder, percent-decoded (core/gltf_uri.h).

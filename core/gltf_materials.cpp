@@ -63,6 +63,24 @@ void collect(const GltfAsset& asset, const json& node, int set, double& texels) 
 
 }  // namespace
 
+std::vector<long> texture_image_choices(const json& doc, std::size_t texture) {
+  std::vector<long> out;
+  if (!doc.contains("textures") || !doc["textures"].is_array() || texture >= doc["textures"].size())
+    return out;
+  const json& t = doc["textures"][texture];
+  if (!t.is_object()) return out;
+  auto source_of = [&](const json& holder) {
+    if (holder.is_object() && holder.contains("source") && holder["source"].is_number_integer())
+      out.push_back(holder["source"].get<long>());
+  };
+  const json* ext = t.contains("extensions") && t["extensions"].is_object() ? &t["extensions"] : nullptr;
+  for (const char* name : {"EXT_texture_avif", "EXT_texture_webp"})
+    if (ext && ext->contains(name)) source_of((*ext)[name]);
+  source_of(t);
+  if (ext && ext->contains("KHR_texture_basisu")) source_of((*ext)["KHR_texture_basisu"]);
+  return out;
+}
+
 double texels_for_texcoord(const GltfAsset& asset, std::size_t material, int set) {
   if (!asset.doc.contains("materials")) return 0.0;
   const json& materials = asset.doc["materials"];

@@ -4,6 +4,8 @@
 // EXT_structural_metadata) refer to them is remapped. An extension the writer does not know may
 // refer to them too, so while one is present nothing is compacted: every accessor and buffer view
 // keeps its index (the new ones come after), and the warning says why the file keeps them.
+// Replaced images (core/gltf_image_replacement.h) get new buffer views or files; their old views
+// are dropped like any other unreferenced one.
 #include "core/gltf_writer.h"
 
 #include <algorithm>
@@ -111,6 +113,7 @@ struct Builder {
   const AssetReplacements& replacements;
   AssetFormat format;
   json out;
+  ImagePlan images = {};  // where each output image's bytes come from
   std::vector<char> keep_accessor = {}, keep_view = {};
   bool keep_all = false;  // an unknown extension is present: nothing is compacted
   std::vector<std::size_t> accessor_map = {}, view_map = {};
@@ -171,8 +174,10 @@ struct Builder {
         for (const auto& item :
              n["extensions"]["EXT_mesh_gpu_instancing"].value("attributes", json::object()).items())
           mark_accessor(item.value());
-    for (const json& img : out.value("images", json::array()))
-      if (img.contains("bufferView")) mark_view(img["bufferView"]);
+    // A replaced image's old bytes are no longer needed (its new ones get a view of their own).
+    for (std::size_t i = 0; i < asset.images.size() && i < out.value("images", json::array()).size(); ++i)
+      if (out["images"][i].contains("bufferView") && !images.bytes_of[i])
+        mark_view(out["images"][i]["bufferView"]);
   }
 
   void remap_accessor(json& v) const {
@@ -374,6 +379,10 @@ struct Builder {
     if (!out.contains("images")) return external;
     for (std::size_t i = 0; i < out["images"].size(); ++i) {
       json& img = out["images"][i];
+      if (images.bytes_of[i]) {
+        place_replaced(i, taken, external);
+        continue;
+      }
       if (img.contains("bufferView")) {
         remap_view(img["bufferView"]);
         continue;
@@ -394,6 +403,33 @@ struct Builder {
       }
     }
     return external;
+  }
+
+  // A replaced image (or an appended alternative): in a buffer view in a GLB or where the input had
+  // one; otherwise a file named after the image it stands for, with its new format's extension.
+  void place_replaced(std::size_t i, std::vector<std::string>& taken,
+                      std::vector<std::pair<std::string, std::string>>& external) {
+    json& img = out["images"][i];
+    const ImageReplacement& r = *images.bytes_of[i];
+    const std::size_t origin = images.origin[i];
+    const bool in_view = format == AssetFormat::Glb || asset.doc["images"][origin].contains("bufferView");
+    img.erase("uri");
+    img.erase("bufferView");
+    img["mimeType"] = r.mime;
+    if (in_view) {
+      img["bufferView"] = add_view(r.bytes, 0, json::object());
+      return;
+    }
+    // taken[0] is the .gltf's own name, whose stem names images that had no file.
+    std::filesystem::path name =
+        asset.images[origin].external
+            ? asset.images[origin].relative_path
+            : std::filesystem::path(std::filesystem::path(taken.front()).stem().string() + "_image" +
+                                    std::to_string(origin));
+    name.replace_extension(image_file_extension(r.mime));
+    const std::string written = gltf::output_name(name, taken);
+    external.emplace_back(written, r.bytes);
+    img["uri"] = gltf::percent_encode_path(written);
   }
 
   // KHR_draco_mesh_compression is listed exactly when some primitive of the output uses it.
@@ -474,11 +510,12 @@ namespace {
 
 // The document with its replacements laid out: out (JSON), the buffer (or just its size).
 Builder build(const GltfAsset& asset, const AssetReplacements& replacements, AssetFormat format,
-              bool sizes_only, const std::string& stem,
+              bool sizes_only, const std::string& stem, const ImageReplacements& images,
               std::vector<std::pair<std::string, std::string>>& external) {
   if (replacements.size() != asset.primitives.size())
     throw std::invalid_argument("serialize_asset: one replacement slot per primitive is needed");
   Builder b{asset, replacements, format, asset.doc};
+  b.images = plan_image_replacements(b.out, asset.images, images);
   b.sizes_only = sizes_only;
   b.keep_all = !unknown_extensions(asset.doc).empty();
   b.mark();
@@ -487,6 +524,7 @@ Builder build(const GltfAsset& asset, const AssetReplacements& replacements, Ass
   b.remap_rest();
   external = b.place_images({stem + ".gltf", stem + ".bin"});
   b.set_extensions();
+  if (b.images.any) list_texture_format_extensions(b.out, asset.doc);
   b.out.erase("accessors");
   b.out.erase("bufferViews");
   b.out.erase("buffers");
@@ -506,9 +544,9 @@ std::size_t padded4(std::size_t n) { return (n + 3) / 4 * 4; }
 }  // namespace
 
 AssetFiles serialize_asset(const GltfAsset& asset, const AssetReplacements& replacements, AssetFormat format,
-                           const std::string& stem) {
+                           const std::string& stem, const ImageReplacements& images) {
   std::vector<std::pair<std::string, std::string>> external;
-  Builder b = build(asset, replacements, format, false, stem, external);
+  Builder b = build(asset, replacements, format, false, stem, images, external);
   AssetFiles files;
   files.geometry_bytes = b.geometry_bytes;
   if (format == AssetFormat::Glb) {
@@ -525,9 +563,9 @@ AssetFiles serialize_asset(const GltfAsset& asset, const AssetReplacements& repl
 }
 
 std::size_t serialized_size(const GltfAsset& asset, const AssetReplacements& replacements, AssetFormat format,
-                            const std::string& stem) {
+                            const std::string& stem, const ImageReplacements& images) {
   std::vector<std::pair<std::string, std::string>> external;
-  Builder b = build(asset, replacements, format, true, stem, external);
+  Builder b = build(asset, replacements, format, true, stem, images, external);
   if (format == AssetFormat::Glb) {
     if (b.bin_size) b.out["buffers"] = buffers_entry(b.bin_size, "");
     return 12 + 8 + padded4(b.out.dump().size()) + (b.bin_size ? 8 + padded4(b.bin_size) : 0);
@@ -539,10 +577,10 @@ std::size_t serialized_size(const GltfAsset& asset, const AssetReplacements& rep
 }
 
 std::size_t write_asset(const GltfAsset& asset, const AssetReplacements& replacements,
-                        const std::string& path) {
+                        const std::string& path, const ImageReplacements& images) {
   const std::filesystem::path target(path);
   const AssetFiles files =
-      serialize_asset(asset, replacements, asset_format_for(path), target.stem().string());
+      serialize_asset(asset, replacements, asset_format_for(path), target.stem().string(), images);
   const std::filesystem::path folder = target.parent_path();
   std::vector<std::filesystem::path> written;
   try {

@@ -4,10 +4,13 @@
 // views and accessors nothing references any more are dropped, so the buffer is compacted, unless
 // an extension the writer does not know is present (it may refer to them: see writer_warnings).
 // A .gltf's files all lie inside its folder, named from the input's URIs without any leading "..",
-// their URIs percent-encoded.
+// their URIs percent-encoded. Images may be replaced too (ImageReplacements): PNG and JPEG in place,
+// WebP and AVIF through the EXT_texture_webp / EXT_texture_avif texture extensions.
 // Specification: glTF 2.0 (§3.6 buffers/accessors, §3.8 URIs, §4.4 GLB), EXT_structural_metadata
 // (property tables name buffer views), and KHR_draco_mesh_compression
-// (accessors keep count, componentType, type and POSITION min/max, and have no bufferView).
+// (accessors keep count, componentType, type and POSITION min/max, and have no bufferView),
+// EXT_texture_webp and EXT_texture_avif (a texture's extension names the image; without a core
+// `source` the extension must be in extensionsRequired).
 #pragma once
 
 #include <cstdint>
@@ -17,6 +20,7 @@
 
 #include "core/draco_primitive.h"
 #include "core/gltf_asset.h"
+#include "core/gltf_image_replacement.h"
 
 namespace jt {
 
@@ -35,18 +39,20 @@ enum class AssetFormat { Glb, Gltf };
 AssetFormat asset_format_for(const std::string& path);  // by extension; throws MeshIoError otherwise
 
 // The files of the written asset, in memory: for Glb one file; for Gltf the .gltf first, then its
-// .bin and any external images (names relative to the output folder).
+// .bin and any external images (names relative to the output folder). A replaced image of a .gltf
+// that came from a file or a data URI is written as a file named after it (or "<stem>_image<i>"),
+// its extension the new format's (.png, .jpg, .webp, .avif).
 struct AssetFiles {
   std::vector<std::pair<std::string, std::string>> files;
   std::size_t total_bytes() const;
   std::size_t geometry_bytes = 0;  // bytes of the Draco streams written for replaced primitives
 };
 AssetFiles serialize_asset(const GltfAsset& asset, const AssetReplacements& replacements, AssetFormat format,
-                           const std::string& stem);
+                           const std::string& stem, const ImageReplacements& images = {});
 
 // serialize_asset(...).total_bytes() without copying the buffer's bytes (for sizing candidates).
 std::size_t serialized_size(const GltfAsset& asset, const AssetReplacements& replacements, AssetFormat format,
-                            const std::string& stem);
+                            const std::string& stem, const ImageReplacements& images = {});
 
 // One line each, naming the asset, about what the written file keeps and why (an extension the
 // writer does not know stops compaction). Empty when there is nothing to say.
@@ -55,6 +61,6 @@ std::vector<std::string> writer_warnings(const GltfAsset& asset);
 // Writes next to `path` (each file through a temporary name and a rename; on failure nothing new is
 // left behind). Returns the bytes written, all files together.
 std::size_t write_asset(const GltfAsset& asset, const AssetReplacements& replacements,
-                        const std::string& path);
+                        const std::string& path, const ImageReplacements& images = {});
 
 }  // namespace jt

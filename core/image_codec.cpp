@@ -10,6 +10,7 @@
 #include <cstdio>
 #include <cstring>
 
+#include "core/avif_image.h"
 #include "core/file_bytes.h"
 #include "core/image_info.h"
 #include "core/mesh_io.h"
@@ -216,8 +217,9 @@ Image8 decode_image(std::string_view bytes, const std::string& name) {
   if (starts_with(bytes, "\x89PNG\r\n\x1a\n", 8)) return decode_png(bytes, name);
   if (starts_with(bytes, "\xff\xd8\xff", 3)) return decode_jpeg(bytes, name);
   if (starts_with(bytes, "RIFF", 4) && starts_with(bytes, "WEBP", 4, 8)) return decode_webp(bytes, name);
+  if (is_avif(bytes)) return decode_avif(bytes, name);
   if (starts_with(bytes, "\xabKTX 20\xbb", 8)) fail(name, "KTX2 textures cannot be decoded");
-  fail(name, "not a PNG, JPEG or WebP image");
+  fail(name, "not a PNG, JPEG, WebP or AVIF image");
 }
 
 Image8 read_image_file(const std::string& path) { return decode_image(read_file_bytes(path), path); }

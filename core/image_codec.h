@@ -1,6 +1,6 @@
-// Decoding the images glTF assets carry (PNG, JPEG, WebP) into 8-bit pixels, and writing 8-bit PNGs,
-// through the system libraries (libpng, libjpeg-turbo, libwebp). Colour values are passed through as
-// stored: no gamma, ICC or colour-space conversion is applied, because glTF defines base-colour
+// Decoding the images glTF assets carry (PNG, JPEG, WebP, AVIF) into 8-bit pixels, and writing 8-bit
+// PNGs, through the system libraries (libpng, libjpeg-turbo, libwebp, libheif). Colour values are passed
+// through as stored: no gamma, ICC or colour-space conversion is applied, because glTF defines base-colour
 // textures as sRGB-encoded and data textures (normal, metallic-roughness) as linear, and the caller
 // knows which one it has.
 #pragma once
@@ -24,7 +24,7 @@ struct Image8 {
 
 // Decodes a PNG (1/2/4/8/16-bit gray, gray + alpha, RGB, RGBA, palette; 16-bit samples are rounded
 // to 8 bits, palettes expand to RGB, or RGBA when the palette has transparency), a baseline or
-// progressive JPEG (gray or RGB) or a WebP (RGB, or RGBA when it has alpha), chosen by the leading
+// progressive JPEG (gray or RGB), a WebP or an AVIF (RGB, or RGBA when it has alpha), chosen by the leading
 // bytes. `name` labels the messages ("Duck.glb: image 0"). Throws MeshIoError with one line
 // "<name>: <what is wrong>" on anything else (KTX2 included), on a damaged stream, and on sizes the
 // bytes could not back (so a forged header cannot make it allocate gigabytes).

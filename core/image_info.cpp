@@ -2,19 +2,20 @@
 // (ITU-T T.81 annex B: markers, segment lengths, frame header B.2.2), WebP (RFC 9649: RIFF header,
 // simple and extended formats; VP8 frame header per RFC 6386 sections 9.1 and 19.1; VP8L header per
 // the WebP Lossless Bitstream Specification section 3), KTX2 (KTX File Format Specification v2,
-// sections 3.1-3.4). Only the header is read: the point is to learn an image's size and whether its
-// bytes are what the glTF says they are, without a decoder.
+// sections 3.1-3.4), AVIF (core/avif_image.h: libheif parses its boxes). Only the header is read: the point
+// is to learn an image's size and whether its bytes are what the glTF says they are, without a decoder.
 #include "core/image_info.h"
 
 #include <cstdio>
 
+#include "core/avif_image.h"
 #include "core/crc32.h"
 #include "core/mesh_io.h"
 
 namespace jt {
 namespace {
 
-enum class Kind { kPng, kJpeg, kWebp, kKtx2 };
+enum class Kind { kPng, kJpeg, kWebp, kKtx2, kAvif };
 
 const char* mime_of(Kind k) {
   switch (k) {
@@ -26,6 +27,8 @@ const char* mime_of(Kind k) {
       return "image/webp";
     case Kind::kKtx2:
       return "image/ktx2";
+    case Kind::kAvif:
+      return "image/avif";
   }
   return "";
 }
@@ -40,6 +43,8 @@ const char* label_of(Kind k) {
       return "WebP";
     case Kind::kKtx2:
       return "KTX2";
+    case Kind::kAvif:
+      return "AVIF";
   }
   return "";
 }
@@ -274,8 +279,8 @@ std::string describe_unknown(std::string_view b) {
     kind = "text (XML, SVG or HTML)";
   else if (starts_with(b, "{"))
     kind = "text (JSON)";
-  if (!kind.empty()) return "the bytes are " + kind + ", not a PNG, JPEG, WebP or KTX2 image";
-  return "not a PNG, JPEG, WebP or KTX2 image (first bytes " + hex_bytes(b, 8) + ")";
+  if (!kind.empty()) return "the bytes are " + kind + ", not a PNG, JPEG, WebP, AVIF or KTX2 image";
+  return "not a PNG, JPEG, WebP, AVIF or KTX2 image (first bytes " + hex_bytes(b, 8) + ")";
 }
 
 }  // namespace
@@ -291,6 +296,8 @@ ImageInfo read_image_info(std::string_view bytes, const std::string& declared_mi
     kind = Kind::kWebp;
   else if (starts_with(bytes, "\xABKTX 2"))
     kind = Kind::kKtx2;
+  else if (is_avif(bytes))
+    kind = Kind::kAvif;
   else
     throw MeshIoError(name + ": " + describe_unknown(bytes));
   if (!declared_mime.empty() && declared_mime != mime_of(kind))
@@ -306,6 +313,11 @@ ImageInfo read_image_info(std::string_view bytes, const std::string& declared_mi
       return read_webp(in);
     case Kind::kKtx2:
       return read_ktx2(in);
+    case Kind::kAvif: {
+      ImageInfo info{"image/avif", 0, 0};
+      read_avif_size(bytes, name, info.width, info.height);
+      return info;
+    }
   }
   return {};
 }

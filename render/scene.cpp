@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "core/gltf_drawable.h"
+#include "core/gltf_materials.h"
 #include "core/gltf_skin.h"
 #include "core/mesh_io.h"
 #include "render/accelerator.h"
@@ -66,14 +67,8 @@ struct MaterialReader {
     const json& textures = asset.doc.contains("textures") ? asset.doc["textures"] : json();
     if (tex < 0 || !textures.is_array() || std::size_t(tex) >= textures.size()) return ref;
     const json& t = textures[std::size_t(tex)];
-    // The core source first; the WebP and Basis extensions name alternatives.
-    long candidates[3] = {index_or(t, "source", -1), -1, -1};
-    if (const json* ext = member(t, "extensions")) {
-      if (const json* webp = member(*ext, "EXT_texture_webp")) candidates[1] = index_or(*webp, "source", -1);
-      if (const json* basis = member(*ext, "KHR_texture_basisu"))
-        candidates[2] = index_or(*basis, "source", -1);
-    }
-    for (long c : candidates) {
+    // The image a viewer shows: the AVIF or WebP alternative before the core source.
+    for (long c : texture_image_choices(asset.doc, std::size_t(tex))) {
       if (c >= 0 && image_usable(c)) {
         ref.image = int(c);
         break;

@@ -276,13 +276,15 @@ TEST(ImageInfo, Ktx2) {
 
 TEST(ImageInfo, UnknownBytesAreNamed) {
   EXPECT_EQ(error_of("GIF89a\x01\x00\x01\x00"),
-            "x.gltf: image 2: the bytes are a GIF, not a PNG, JPEG, WebP or KTX2 image");
+            "x.gltf: image 2: the bytes are a GIF, not a PNG, JPEG, WebP, AVIF or KTX2 image");
   EXPECT_EQ(error_of(std::string("\xABKTX 11\xBB\r\n\x1A\n", 12)),
-            "x.gltf: image 2: the bytes are a KTX 1 texture, not a PNG, JPEG, WebP or KTX2 image");
-  EXPECT_EQ(error_of("<svg xmlns=\"http://www.w3.org/2000/svg\"/>"),
-            "x.gltf: image 2: the bytes are text (XML, SVG or HTML), not a PNG, JPEG, WebP or KTX2 image");
-  EXPECT_EQ(error_of(std::string("\x00\x01\x02\x03\x04\x05\x06\x07\x08\x09", 10)),
-            "x.gltf: image 2: not a PNG, JPEG, WebP or KTX2 image (first bytes 00 01 02 03 04 05 06 07)");
+            "x.gltf: image 2: the bytes are a KTX 1 texture, not a PNG, JPEG, WebP, AVIF or KTX2 image");
+  EXPECT_EQ(
+      error_of("<svg xmlns=\"http://www.w3.org/2000/svg\"/>"),
+      "x.gltf: image 2: the bytes are text (XML, SVG or HTML), not a PNG, JPEG, WebP, AVIF or KTX2 image");
+  EXPECT_EQ(
+      error_of(std::string("\x00\x01\x02\x03\x04\x05\x06\x07\x08\x09", 10)),
+      "x.gltf: image 2: not a PNG, JPEG, WebP, AVIF or KTX2 image (first bytes 00 01 02 03 04 05 06 07)");
   EXPECT_EQ(error_of(""), "x.gltf: image 2: the image is empty (0 bytes)");
   // Mismatched mime types are checked only once the bytes are known to be an image.
   EXPECT_NE(error_of("GIF89a", "image/png").find("a GIF"), std::string::npos);
