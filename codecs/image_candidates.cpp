@@ -101,11 +101,13 @@ Resized resample(const Image8& in, const ImageUse& use, int out_w, int out_h) {
   switch (kind) {
     case ImageKind::Color: {
       colour = srgb_to_linear(colour);
-      if (keep_alpha) {
+      if (keep_alpha && !same_size) {
         VImage joined = resize((colour * alpha).bandjoin(alpha));
         alpha = clamp01(joined.extract_band(bands));
-        // vips_divide gives 0 where alpha is 0: a fully transparent texel has no colour to recover.
-        colour = band_range(joined, 0, bands) / alpha;
+        // Where alpha rounds to 0 there is no premultiplied colour to recover, but viewers filter
+        // straight-alpha textures, so those texels' colour still shows at edges: they get the
+        // straight resize of the colour, as they had before.
+        colour = (alpha > 0.5 / 255.0).ifthenelse(band_range(joined, 0, bands) / alpha, resize(colour));
       } else {
         colour = resize(colour);
       }

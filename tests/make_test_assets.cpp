@@ -9,12 +9,38 @@
 #include <string>
 #include <vector>
 
+#include "codecs/image_candidates.h"
+#include "core/gltf_asset.h"
+#include "core/gltf_writer.h"
 #include "support/gltf_test_assets.h"
 
 namespace {
 
 namespace fs = std::filesystem;
 using Writer = std::function<jt::test::GltfAsset(const fs::path&)>;
+
+// textured_grid(24) with its image re-encoded (full size, quality 90) by codecs/image_candidates and
+// written by the asset writer as d/<file>: how WebP and AVIF textures leave jodtune. The WebP ones
+// are lossless, so a render shows the format's path alone: lossy WebP's 4:2:0 chroma blurs the
+// checker's red/blue edges by a texel, which at 8 screen pixels per texel is 17% of the pixels.
+Writer recoded(const std::string& file, jt::codecs::ImageEncoder encoder, bool fallback) {
+  return [=](const fs::path& d) {
+    const jt::GltfAsset in = jt::read_gltf_asset(jt::test::textured_grid(d / "source", 24).path.string());
+    const std::vector<jt::codecs::ImageUse> uses = jt::codecs::image_uses(in.doc);
+    std::vector<jt::ImageReplacement> images;
+    for (std::size_t i = 0; i < in.images.size(); ++i) {
+      const jt::codecs::EncodedImage e =
+          jt::codecs::encode_image_candidate(in.images[i].bytes, uses[i], 1.0, encoder, 90, in.name);
+      images.push_back({e.bytes, e.mime});
+    }
+    jt::ImageReplacements replacements;
+    replacements.fallback = fallback;
+    for (const jt::ImageReplacement& r : images) replacements.by_image.push_back(&r);
+    const fs::path out = d / file;
+    jt::write_asset(in, jt::AssetReplacements(in.primitives.size()), out.string(), replacements);
+    return jt::test::GltfAsset{out, {out}};
+  };
+}
 
 const std::map<std::string, Writer>& writers() {
   static const std::map<std::string, Writer> w = {
@@ -31,6 +57,9 @@ const std::map<std::string, Writer>& writers() {
       {"alpha_blend", jt::test::alpha_blend_material},
       {"skinned_tube_and_box", [](const fs::path& d) { return jt::test::skinned_tube_and_box(d, 2.0); }},
       {"gpu_instanced_boxes", jt::test::gpu_instanced_boxes},
+      {"webp_textured", recoded("webp_textured.glb", jt::codecs::ImageEncoder::WebpLossless, false)},
+      {"webp_fallback", recoded("webp_fallback.glb", jt::codecs::ImageEncoder::WebpLossless, true)},
+      {"avif_textured", recoded("avif_textured.glb", jt::codecs::ImageEncoder::Avif, false)},
   };
   return w;
 }

@@ -107,6 +107,17 @@ TEST(ImageCandidates, ColourIsResizedInLinearLight) {
     for (int x = 3; x < 13; ++x) EXPECT_NEAR(im.at(x, y)[0], 188, 1) << x << "," << y;
 }
 
+TEST(ImageCandidates, FullSizeLosslessKeepsThePixels) {
+  // sRGB -> linear -> sRGB without resizing gives every 8-bit value back, alpha included.
+  for (int channels : {1, 2, 3, 4}) {
+    const Image8 in = gradient(40, 24, channels);
+    const Image8 out =
+        jt::decode_image(encode(in, color_use(true), 1.0, ImageEncoder::PngLossless).bytes, "out");
+    EXPECT_EQ(out.channels, channels);
+    EXPECT_EQ(out.pixels, in.pixels) << channels << " channels";
+  }
+}
+
 TEST(ImageCandidates, LinearDataIsNotGammaConverted) {
   const EncodedImage out = encode(checker(32, 32, 3), data_use(), 0.5, ImageEncoder::PngLossless);
   const Image8 im = jt::decode_image(out.bytes, "out");
@@ -171,7 +182,9 @@ TEST(ImageCandidates, AlphaIsKeptOnlyWhereUsed) {
   for (int x = 0; x < 4; ++x) {
     const std::uint8_t* p = out.at(x, 1);
     partial = partial || (p[3] > 0 && p[3] < 255);
-    if (p[3] > 0) EXPECT_EQ(p[0], 0) << "red bled into column " << x;
+    if (p[3] > 0) {
+      EXPECT_EQ(p[0], 0) << "red bled into column " << x;
+    }
   }
   EXPECT_TRUE(partial);
 }
@@ -220,7 +233,8 @@ TEST(ImageCandidates, LossyOutputIsCloseToTheInput) {
     for (std::size_t i = 0; i < in.pixels.size(); ++i)
       err += std::fabs(double(back.pixels[i]) - in.pixels[i]);
     // A 256-colour palette dithers a smooth gradient: more error per texel, no banding.
-    EXPECT_LT(err / in.pixels.size(), e == ImageEncoder::PngPalette ? 8.0 : 4.0) << jt::codecs::encoder_name(e);
+    EXPECT_LT(err / in.pixels.size(), e == ImageEncoder::PngPalette ? 8.0 : 4.0)
+        << jt::codecs::encoder_name(e);
   }
 }
 
