@@ -245,7 +245,19 @@ TEST(ImageCandidates, AvifAlphaAndDecoding) {
   const Image8 back = jt::decode_image(out.bytes, "out");
   EXPECT_EQ(back.channels, 4);
   EXPECT_EQ(back.width, 40);
-  // A damaged AVIF is one line naming the image.
+  // A damaged AVIF is one line naming the image, in the header reader and the decoder.
+  for (const std::string& bad : {out.bytes.substr(0, 40), std::string("\0\0\0\x10"
+                                                                      "ftypavif\0\0\0\0",
+                                                                      16)}) {
+    try {
+      jt::read_image_info(bad, "image/avif", "bad.glb: image 1");
+      ADD_FAILURE() << "read a damaged AVIF header";
+    } catch (const jt::MeshIoError& e) {
+      const std::string what = e.what();
+      EXPECT_EQ(what.rfind("bad.glb: image 1: AVIF: ", 0), 0u) << what;
+      EXPECT_EQ(what.find('\n'), std::string::npos);
+    }
+  }
   const std::string cut = out.bytes.substr(0, out.bytes.size() / 2);
   try {
     jt::decode_image(cut, "cut.glb: image 3");
