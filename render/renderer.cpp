@@ -28,7 +28,25 @@ struct ViewLights {
   V3 key_dir, up;
   float key, sky, ground;
   const Eigen::Vector2f* dfg = dfg_table();
+  // A ray direction's change from one pixel to the next, right and down: how textures find the
+  // pixel's footprint (both paths use the pixel's, as a GPU does with its samples).
+  Eigen::Vector3d pixel_dx = Eigen::Vector3d::Zero(), pixel_dy = Eigen::Vector3d::Zero();
 };
+
+// Barycentrics (at p1, at p2) where the ray org + t dir meets the plane of (p0, p1, p2), not clamped
+// to the triangle: the neighbouring pixels' rays, for texture footprints. False when the ray runs
+// along the plane.
+inline bool plane_barycentrics(const Eigen::Vector3d& p0, const Eigen::Vector3d& e1,
+                               const Eigen::Vector3d& e2, const Eigen::Vector3d& org,
+                               const Eigen::Vector3d& dir, double& u, double& v) {
+  const Eigen::Vector3d pv = dir.cross(e2);
+  const double det = e1.dot(pv);
+  if (!(std::abs(det) > 1e-300)) return false;
+  const Eigen::Vector3d tv = org - p0, qv = tv.cross(e1);
+  u = tv.dot(pv) / det;
+  v = dir.dot(qv) / det;
+  return std::isfinite(u) && std::isfinite(v);
+}
 
 inline V3 hemisphere(const ViewLights& lights, const V3& dir) {
   const float w = 0.5f * (1.f + std::clamp(dir.dot(lights.up), -1.f, 1.f));
@@ -59,6 +77,30 @@ V3 shade(const Scene& s, const ViewLights& lights, const Eigen::Vector3d& eye, c
     const auto& uv = s.uv[slot];
     return Eigen::Vector2f(w0 * uv[t[0]] + w1 * uv[t[1]] + w2 * uv[t[2]]);
   };
+  // The barycentrics of the next pixels' rays on this triangle's plane, once per shading, for the
+  // footprint of every texture slot.
+  double bx_u = 0, bx_v = 0, by_u = 0, by_v = 0;
+  bool has_footprint = false;
+  for (int k = 0; k < kTextureSlots && !has_footprint; ++k) has_footprint = mat.slot(k).valid();
+  if (has_footprint)
+    has_footprint = plane_barycentrics(p0, e1, e2, eye, dir + lights.pixel_dx, bx_u, bx_v) &&
+                    plane_barycentrics(p0, e1, e2, eye, dir + lights.pixel_dy, by_u, by_v);
+  auto footprint = [&](int slot) {
+    UvFootprint f;
+    if (!has_footprint) {
+      // Seen edge-on: the footprint is unbounded, which reads the coarsest level.
+      f.dx = Eigen::Vector2f::Constant(std::numeric_limits<float>::infinity());
+      return f;
+    }
+    const auto& uv = s.uv[slot];
+    auto at = [&](double u, double v) {
+      return Eigen::Vector2f(float(1 - u - v) * uv[t[0]] + float(u) * uv[t[1]] + float(v) * uv[t[2]]);
+    };
+    const Eigen::Vector2f here = uv_at(slot);
+    f.dx = at(bx_u, bx_v) - here;
+    f.dy = at(by_u, by_v) - here;
+    return f;
+  };
   const auto& images = s.materials->images;
   if (mat.normal.valid() && !s.triangle_flat[tri]) {
     const Eigen::Vector4f t4 = w0 * s.tangents[t[0]] + w1 * s.tangents[t[1]] + w2 * s.tangents[t[2]];
@@ -70,8 +112,8 @@ V3 shade(const Scene& s, const ViewLights& lights, const Eigen::Vector3d& eye, c
       const float hand = t4.w() < 0 ? -1.f : 1.f;
       const V3 bit = n.cross(tan) * hand;
       const Eigen::Vector2f uv = uv_at(kNormalSlot);
-      const Eigen::Vector4f c = sample_bilinear(images[std::size_t(mat.normal.image)], mat.normal.wrap_s,
-                                                mat.normal.wrap_t, uv.x(), uv.y(), false);
+      const Eigen::Vector4f c = sample_texture(images[std::size_t(mat.normal.image)], mat.normal, uv,
+                                               footprint(kNormalSlot), false);
       const V3 m((2 * c.x() - 1) * mat.normal_scale, (2 * c.y() - 1) * mat.normal_scale, 2 * c.z() - 1);
       const V3 nm = tan * m.x() + bit * m.y() + n * m.z();
       if (nm.squaredNorm() > 1e-12f) n = nm.normalized();
@@ -82,17 +124,16 @@ V3 shade(const Scene& s, const ViewLights& lights, const Eigen::Vector3d& eye, c
   V3 base = mat.base_color_factor.head<3>().cwiseProduct(color.head<3>());
   if (mat.base_color.valid()) {
     const Eigen::Vector2f uv = uv_at(kBaseColorSlot);
-    const Eigen::Vector4f c =
-        sample_bilinear(images[std::size_t(mat.base_color.image)], mat.base_color.wrap_s,
-                        mat.base_color.wrap_t, uv.x(), uv.y(), true);
+    const Eigen::Vector4f c = sample_texture(images[std::size_t(mat.base_color.image)], mat.base_color, uv,
+                                             footprint(kBaseColorSlot), true);
     base = base.cwiseProduct(c.head<3>());
   }
   float metallic = mat.metallic, roughness = mat.roughness;
   if (mat.metallic_roughness.valid()) {
     const Eigen::Vector2f uv = uv_at(kMetallicRoughnessSlot);
     const Eigen::Vector4f c =
-        sample_bilinear(images[std::size_t(mat.metallic_roughness.image)], mat.metallic_roughness.wrap_s,
-                        mat.metallic_roughness.wrap_t, uv.x(), uv.y(), false);
+        sample_texture(images[std::size_t(mat.metallic_roughness.image)], mat.metallic_roughness, uv,
+                       footprint(kMetallicRoughnessSlot), false);
     roughness *= c.y();
     metallic *= c.z();
   }
@@ -138,8 +179,8 @@ V3 shade(const Scene& s, const ViewLights& lights, const Eigen::Vector3d& eye, c
   float ao = 1.f;
   if (mat.occlusion.valid()) {
     const Eigen::Vector2f uv = uv_at(kOcclusionSlot);
-    const float texel = sample_bilinear(images[std::size_t(mat.occlusion.image)], mat.occlusion.wrap_s,
-                                        mat.occlusion.wrap_t, uv.x(), uv.y(), false)
+    const float texel = sample_texture(images[std::size_t(mat.occlusion.image)], mat.occlusion, uv,
+                                       footprint(kOcclusionSlot), false)
                             .x();
     ao = 1.f + mat.occlusion_strength * (texel - 1.f);
   }
@@ -148,10 +189,9 @@ V3 shade(const Scene& s, const ViewLights& lights, const Eigen::Vector3d& eye, c
     V3 emitted = mat.emissive_factor;
     if (mat.emissive.valid()) {
       const Eigen::Vector2f uv = uv_at(kEmissiveSlot);
-      emitted =
-          emitted.cwiseProduct(sample_bilinear(images[std::size_t(mat.emissive.image)], mat.emissive.wrap_s,
-                                               mat.emissive.wrap_t, uv.x(), uv.y(), true)
-                                   .head<3>());
+      emitted = emitted.cwiseProduct(sample_texture(images[std::size_t(mat.emissive.image)], mat.emissive, uv,
+                                                    footprint(kEmissiveSlot), true)
+                                         .head<3>());
     }
     out += emitted;
   }
@@ -409,6 +449,8 @@ RgbImage render(const Scene& scene, const Camera& cam, const RenderSettings& set
   lights.key = float(Lighting::kKey);
   lights.sky = float(Lighting::kSky);
   lights.ground = float(Lighting::ground());
+  lights.pixel_dx = (2.0 * cam.tan_half_x / cam.width) * cam.right;
+  lights.pixel_dy = (-2.0 * cam.tan_half_y / cam.height) * cam.up;
 
   const Eigen::Vector3f bg = clamp01(settings.background);
   const Eigen::Vector3d eye = cam.eye.cast<float>().cast<double>();

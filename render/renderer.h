@@ -1,7 +1,14 @@
 // Offscreen, deterministic, supersampled renders of glTF assets and bare meshes, for scoring a tune
 // candidate against its original with an image metric (ColorVideoVDP).
 //
-// Backend: Embree 3 (CPU ray casting of primary rays), chosen over Mesa offscreen OpenGL (OSMesa or
+// Visibility: opaque scenes are rasterized (render/rasterizer.h: a z-buffer at the sample points
+// below, exact on shared edges), each pixel shading each triangle it sees once at the centroid of
+// the samples that triangle covers, as MSAA does; scenes with MASK or BLEND surfaces, and every
+// scene with RenderSettings::ray_cast, are ray cast, each sample shaded on its own. The two agree
+// to ColorVideoVDP 9.9 JOD or more on every view of the shared assets and meshes
+// (tests/tuner/raster_agreement_test.cpp); the rasterizer is 2-3x faster.
+//
+// Ray casting: Embree 3 (CPU ray casting of primary rays), chosen over Mesa offscreen OpenGL (OSMesa or
 // EGL surfaceless on llvmpipe) because
 //  - determinism: every pixel is a pure function of its own rays. Embree only answers "which
 //    triangle does this ray hit first"; the hit point, barycentrics, texture lookups and shading are
@@ -32,8 +39,11 @@
 //   interpolated, perturbed by the normal map in the tangent frame; the geometric normal for
 //   primitives without NORMAL; flipped towards the viewer on the back of double-sided triangles).
 //   Every texture slot reads its own texCoord with its own KHR_texture_transform. Textures are
-//   sampled bilinearly at full resolution (render/texture.h): where three.js minifies with mipmaps
-//   (surfaces seen edge-on or from far away) it averages texels this leaves unaveraged.
+//   sampled as WebGL samples them (render/texture.h): trilinearly from mipmaps, the level set by
+//   the pixel's footprint (where the rays through the next pixels right and down meet the
+//   triangle's plane, the same for every sample of a pixel, as a GPU's derivatives are), bilinearly
+//   at full resolution where magnified or where the sampler has no mipmaps. The MASK alpha test
+//   (ray cast) reads the base colour's full resolution.
 //   Key light: directional, from camera-space direction (1, 2, 3) normalised (right, up, towards
 //   the viewer), intensity E = 2/pi; hemisphere light about the camera's up axis, sky 1.5/pi white,
 //   ground 1.5/pi * 0x444444 (sRGB). In three.js terms: DirectionalLight(0xffffff, 2) at (1, 2, 3) in

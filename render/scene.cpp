@@ -80,6 +80,10 @@ struct MaterialReader {
     if (sampler >= 0 && samplers.is_array() && std::size_t(sampler) < samplers.size()) {
       ref.wrap_s = wrap_of(index_or(samplers[std::size_t(sampler)], "wrapS", long(Wrap::Repeat)));
       ref.wrap_t = wrap_of(index_or(samplers[std::size_t(sampler)], "wrapT", long(Wrap::Repeat)));
+      // NEAREST (9728) and LINEAR (9729) read level 0 only; absent and the four *_MIPMAP_* filters
+      // (9984-9987) minify through the mipmaps (three.js's default is LINEAR_MIPMAP_LINEAR).
+      const long min_filter = index_or(samplers[std::size_t(sampler)], "minFilter", 9987);
+      ref.mipmaps = min_filter != 9728 && min_filter != 9729;
     }
     ref.texcoord = int(std::clamp(index_or(*info, "texCoord", 0), 0L, 15L));
     const json* ext = member(*info, "extensions");
@@ -324,6 +328,19 @@ std::shared_ptr<const MaterialSet> load_materials(const GltfAsset& asset) {
     for (const json& m : *materials) set->materials.push_back(reader.material(m));
   // glTF's default material: white, metallic 1, roughness 1, single-sided.
   set->materials.push_back(Material{});
+  // Mipmaps for each way a mipmapped texture reads its image: colour slots as sRGB, the rest as data.
+  std::vector<char> srgb_use(set->images.size(), 0), linear_use(set->images.size(), 0);
+  for (const Material& m : set->materials)
+    for (int k = 0; k < kTextureSlots; ++k) {
+      const TextureRef& ref = m.slot(k);
+      if (!ref.valid() || !ref.mipmaps) continue;
+      const bool srgb = k == kBaseColorSlot || k == kEmissiveSlot;
+      (srgb ? srgb_use : linear_use)[std::size_t(ref.image)] = 1;
+    }
+  for (std::size_t i = 0; i < set->images.size(); ++i) {
+    if (srgb_use[i]) build_mipmaps(set->images[i], true);
+    if (linear_use[i]) build_mipmaps(set->images[i], false);
+  }
   return set;
 }
 

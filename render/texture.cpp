@@ -1,5 +1,6 @@
 #include "render/texture.h"
 
+#include <algorithm>
 #include <cmath>
 
 namespace jt::render {
@@ -74,28 +75,95 @@ inline int wrap_index(int i, int n, Wrap mode) {
   }
 }
 
+Eigen::Vector4f bilinear(const std::uint8_t* rgba, int width, int height, Wrap wrap_s, Wrap wrap_t, float u,
+                         float v, bool srgb);
+
 }  // namespace
 
 Eigen::Vector4f sample_bilinear(const TextureImage& image, Wrap wrap_s, Wrap wrap_t, float u, float v,
                                 bool srgb) {
+  return bilinear(image.rgba.data(), image.width, image.height, wrap_s, wrap_t, u, v, srgb);
+}
+
+void build_mipmaps(TextureImage& image, bool srgb) {
+  std::vector<MipLevel>& chain = srgb ? image.srgb_mips : image.linear_mips;
+  chain.clear();
+  const std::array<float, 256>& lut = srgb_to_linear_table();
+  const std::uint8_t* above = image.rgba.data();
+  int w = image.width, h = image.height;
+  while (w > 1 || h > 1) {
+    MipLevel level;
+    level.width = std::max(1, w / 2);
+    level.height = std::max(1, h / 2);
+    level.rgba.resize(std::size_t(level.width) * std::size_t(level.height) * 4);
+    for (int y = 0; y < level.height; ++y)
+      for (int x = 0; x < level.width; ++x) {
+        const int xs[2] = {std::min(2 * x, w - 1), std::min(2 * x + 1, w - 1)};
+        const int ys[2] = {std::min(2 * y, h - 1), std::min(2 * y + 1, h - 1)};
+        std::uint8_t* out =
+            level.rgba.data() + (std::size_t(y) * std::size_t(level.width) + std::size_t(x)) * 4;
+        for (int c = 0; c < 4; ++c) {
+          float sum = 0;
+          for (int j = 0; j < 2; ++j)
+            for (int i = 0; i < 2; ++i) {
+              const std::uint8_t t =
+                  above[(std::size_t(ys[j]) * std::size_t(w) + std::size_t(xs[i])) * 4 + std::size_t(c)];
+              sum += srgb && c < 3 ? lut[t] : float(t) / 255.f;
+            }
+          const float mean = 0.25f * sum;
+          out[c] = std::uint8_t(std::lround(255.f * (srgb && c < 3 ? linear_to_srgb(mean) : mean)));
+        }
+      }
+    chain.push_back(std::move(level));
+    above = chain.back().rgba.data();
+    w = chain.back().width;
+    h = chain.back().height;
+  }
+}
+
+Eigen::Vector4f sample_texture(const TextureImage& image, const TextureRef& ref, const Eigen::Vector2f& uv,
+                               const UvFootprint& footprint, bool srgb) {
+  const std::vector<MipLevel>& chain = srgb ? image.srgb_mips : image.linear_mips;
+  auto level0 = [&] {
+    return bilinear(image.rgba.data(), image.width, image.height, ref.wrap_s, ref.wrap_t, uv.x(), uv.y(),
+                    srgb);
+  };
+  if (!ref.mipmaps || chain.empty()) return level0();
+  const float w = float(image.width), h = float(image.height);
+  const float rho2 =
+      std::max(footprint.dx.x() * footprint.dx.x() * w * w + footprint.dx.y() * footprint.dx.y() * h * h,
+               footprint.dy.x() * footprint.dy.x() * w * w + footprint.dy.y() * footprint.dy.y() * h * h);
+  const float last = float(chain.size());
+  // A footprint that is not finite (a ray grazing the plane) reads the coarsest level.
+  const float lambda = std::isfinite(rho2) ? std::min(0.5f * std::log2(std::max(rho2, 1e-30f)), last) : last;
+  if (!(lambda > 0.f)) return level0();
+  auto level = [&](int k) {
+    if (k == 0) return level0();
+    const MipLevel& m = chain[std::size_t(k - 1)];
+    return bilinear(m.rgba.data(), m.width, m.height, ref.wrap_s, ref.wrap_t, uv.x(), uv.y(), srgb);
+  };
+  const int k = int(std::floor(lambda));
+  const float f = lambda - float(k);
+  if (k >= int(chain.size()) || f == 0.f) return level(std::min(k, int(chain.size())));
+  return (1.f - f) * level(k) + f * level(k + 1);
+}
+
+namespace {
+
+Eigen::Vector4f bilinear(const std::uint8_t* rgba, int width, int height, Wrap wrap_s, Wrap wrap_t, float u,
+                         float v, bool srgb) {
   // NaN or huge UVs (broken files) must not turn into undefined integer conversions.
   if (!std::isfinite(u) || std::abs(u) > 1e6f) u = 0.f;
   if (!std::isfinite(v) || std::abs(v) > 1e6f) v = 0.f;
-  const float x = u * float(image.width) - 0.5f, y = v * float(image.height) - 0.5f;
+  const float x = u * float(width) - 0.5f, y = v * float(height) - 0.5f;
   const float fx0 = std::floor(x), fy0 = std::floor(y);
   const float ax = x - fx0, ay = y - fy0;
-  const int x0 = wrap_index(int(fx0), image.width, wrap_s),
-            x1 = wrap_index(int(fx0) + 1, image.width, wrap_s);
-  const int y0 = wrap_index(int(fy0), image.height, wrap_t),
-            y1 = wrap_index(int(fy0) + 1, image.height, wrap_t);
-  const std::uint8_t* p00 =
-      image.rgba.data() + (std::size_t(y0) * std::size_t(image.width) + std::size_t(x0)) * 4;
-  const std::uint8_t* p10 =
-      image.rgba.data() + (std::size_t(y0) * std::size_t(image.width) + std::size_t(x1)) * 4;
-  const std::uint8_t* p01 =
-      image.rgba.data() + (std::size_t(y1) * std::size_t(image.width) + std::size_t(x0)) * 4;
-  const std::uint8_t* p11 =
-      image.rgba.data() + (std::size_t(y1) * std::size_t(image.width) + std::size_t(x1)) * 4;
+  const int x0 = wrap_index(int(fx0), width, wrap_s), x1 = wrap_index(int(fx0) + 1, width, wrap_s);
+  const int y0 = wrap_index(int(fy0), height, wrap_t), y1 = wrap_index(int(fy0) + 1, height, wrap_t);
+  const std::uint8_t* p00 = rgba + (std::size_t(y0) * std::size_t(width) + std::size_t(x0)) * 4;
+  const std::uint8_t* p10 = rgba + (std::size_t(y0) * std::size_t(width) + std::size_t(x1)) * 4;
+  const std::uint8_t* p01 = rgba + (std::size_t(y1) * std::size_t(width) + std::size_t(x0)) * 4;
+  const std::uint8_t* p11 = rgba + (std::size_t(y1) * std::size_t(width) + std::size_t(x1)) * 4;
   const float w00 = (1 - ax) * (1 - ay), w10 = ax * (1 - ay), w01 = (1 - ax) * ay, w11 = ax * ay;
   Eigen::Vector4f out;
   const std::array<float, 256>& lut = srgb_to_linear_table();
@@ -110,4 +178,5 @@ Eigen::Vector4f sample_bilinear(const TextureImage& image, Wrap wrap_s, Wrap wra
   return out;
 }
 
+}  // namespace
 }  // namespace jt::render

@@ -49,6 +49,7 @@ const std::map<std::string, Writer>& writers() {
       {"skinned_strip", jt::test::skinned_strip},
       {"morph_primitive", jt::test::morph_primitive},
       {"texture_transform", jt::test::texture_transform_material},
+      {"grazing_checker", jt::test::grazing_checker},
       {"external", jt::test::external_gltf},
       {"data_uri", jt::test::data_uri_gltf},
       {"emissive", jt::test::emissive_material},

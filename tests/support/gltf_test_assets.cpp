@@ -439,6 +439,16 @@ GltfAsset texture_transform_material(const fs::path& dir) {
   return write_glb(b, dir / "texture_transform.glb");
 }
 
+GltfAsset grazing_checker(const fs::path& dir) {
+  Builder b;
+  describe_textured_grid(b, 4, ImageStorage::kBufferView, "");
+  json& info = b.doc()["materials"][0]["pbrMetallicRoughness"]["baseColorTexture"];
+  info["extensions"] = {{"KHR_texture_transform", {{"scale", {16.0, 16.0}}}}};
+  b.doc()["extensionsUsed"] = {"KHR_texture_transform"};
+  b.doc()["extensionsRequired"] = {"KHR_texture_transform"};
+  return write_glb(b, dir / "grazing_checker.glb");
+}
+
 GltfAsset emissive_material(const fs::path& dir) {
   Builder b;
   json glow = rough_dielectric("glow_textured", {0.2, 0.2, 0.2, 1});

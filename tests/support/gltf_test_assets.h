@@ -68,6 +68,10 @@ GltfAsset morph_primitive(const std::filesystem::path& dir);
 // extensions.KHR_texture_transform {offset [0.25, 0.5], rotation 0.3, scale [2, 2]};
 // KHR_texture_transform is in extensionsUsed and extensionsRequired.
 GltfAsset texture_transform_material(const std::filesystem::path& dir);
+// dir/grazing_checker.glb: texture_transform_material's grid with the checker repeated 16 times a
+// side (128 squares across the plane): far and grazing views minify it many times, where a GPU
+// reads its mipmaps.
+GltfAsset grazing_checker(const std::filesystem::path& dir);
 
 // The material assets below share one layout: node "front", a grid of 4 x 4 cells in the unit square
 // at z = 0 (POSITION, NORMAL, TEXCOORD_0, indices; the shared conventions above), and, where a

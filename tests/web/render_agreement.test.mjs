@@ -7,9 +7,7 @@
 //  - colour: per material, the mean of each sRGB channel over the pixels that material covers
 //    (jodtune's material id image; pixels at least 2 pixels inside the material's region, so both
 //    renderers' silhouette rules stay out of it) differs by at most 5/255, where it has at least 50
-//    such pixels. A surface seen nearly edge-on is a sliver a few pixels wide, where three.js's
-//    mipmaps average the texture and jodtune's renderer samples its full resolution
-//    (render/texture.h); the margin keeps such slivers out of the colour check, not the coverage one.
+//    such pixels.
 // One ray through each pixel centre is what three.js's rasteriser samples without antialiasing.
 import test from 'node:test';
 import assert from 'node:assert/strict';
@@ -245,5 +243,67 @@ test('jodtune\'s renderer draws the own test assets as three.js does', async () 
     }
   });
   process.stdout.write(lines.map((l) => `# ${l}`).join('\n') + '\n');
+  assert.deepEqual(failures, []);
+});
+
+// Minification: a checker repeated 128 squares across a plane, seen from the documented views
+// (grazing ones among them) at 6 degrees, so far parts shrink many squares into a pixel. three.js
+// averages them through its mipmaps (LINEAR_MIPMAP_LINEAR); so must jodtune's renderer
+// (render/texture.h), or its render of the original would show aliasing a viewer never sees. The
+// check is pixel by pixel over the plane's interior (per material means would hide aliasing): the
+// mean absolute difference of the sRGB channels is at most kMaxMinifiedDifference.
+const kMaxMinifiedDifference = 6;
+
+test('jodtune\'s renderer minifies textures through mipmaps as three.js does', async () => {
+  const why = missingWebTools();
+  assert.equal(why, null, why ?? '');
+  const maker = process.env.JODTUNE_MAKE_TEST_ASSETS;
+  assert.ok(maker && fs.existsSync(maker), `make_test_assets not found (${maker}): build the tests first`);
+  const made = await run(maker, [path.join(tmp, 'grazing'), 'grazing_checker']);
+  assert.equal(made.code, 0, made.stderr);
+  const asset = made.stdout.trim().split('\n')[0];
+  const out = path.join(tmp, 'jodtune', 'grazing_checker');
+  const r = await jodtune(['render', asset, '--out-dir', out, '--samples', '1', '--material-ids', '--json',
+    '--visual-angle', String(kVisualAngle), '--views', '14']);
+  assert.equal(r.code, 0, `render ${asset}: ${r.stderr}`);
+  const report = JSON.parse(r.stdout);
+  const lines = [];
+  const failures = [];
+  await withBrowser(path.join(tmp, 'grazing'), async (page, problems) => {
+    const url = `/asset/${path.relative(path.join(tmp, 'grazing'), asset).split(path.sep).join('/')}`;
+    const views = report.views.map((v) => ({ width: v.width, height: v.height, camera: v.camera }));
+    const images = await page.evaluate((u, vs) => window.renderViews(u, vs), url, views);
+    assert.deepEqual(problems, [], problems.join('; '));
+    report.views.forEach((v, k) => {
+      const jt = decodePng(fs.readFileSync(v.png));
+      const ids = decodePng(fs.readFileSync(v.material_ids));
+      const three = Buffer.from(images[k], 'base64');
+      let sum = 0;
+      let pixels = 0;
+      const m = kInteriorMargin;
+      for (let y = m; y < jt.height - m; y++) {
+        for (let x = m; x < jt.width - m; x++) {
+          let interior = true;
+          for (let dy = -m; dy <= m && interior; dy++) {
+            for (let dx = -m; dx <= m; dx++) {
+              const q = (y + dy) * jt.width + x + dx;
+              if (ids.data[3 * q + 2] === 0 && ids.data[3 * q + 1] === 0 && ids.data[3 * q] === 0) interior = false;
+            }
+          }
+          if (!interior || three[4 * (y * jt.width + x) + 3] === 0) continue;
+          const p = y * jt.width + x;
+          for (let c = 0; c < 3; c++) sum += Math.abs(jt.data[3 * p + c] - three[4 * p + c]);
+          pixels++;
+        }
+      }
+      if (pixels < kMinMaterialPixels) return;
+      const mean = sum / (3 * pixels);
+      const where = `view ${k} (azimuth ${v.azimuth}, elevation ${v.elevation})`;
+      lines.push(`${where}: ${pixels} px, mean |jodtune - three.js| ${mean.toFixed(2)}/255`);
+      if (mean > kMaxMinifiedDifference) failures.push(`${where}: mean difference ${mean.toFixed(2)}/255 over ${pixels} px`);
+    });
+  });
+  process.stdout.write(lines.map((l) => `# ${l}`).join('\n') + '\n');
+  assert.ok(lines.length > 0, 'no view shows the plane');
   assert.deepEqual(failures, []);
 });
