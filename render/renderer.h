@@ -6,7 +6,7 @@
 // the samples that triangle covers, as MSAA does; scenes with MASK or BLEND surfaces, and every
 // scene with RenderSettings::ray_cast, are ray cast, each sample shaded on its own. The two agree
 // to ColorVideoVDP 9.9 JOD or more on every view of the shared assets and meshes
-// (tests/tuner/raster_agreement_test.cpp); the rasterizer is 2-3x faster.
+// (tests/tuner/raster_agreement_test.cpp); the rasterizer is about twice as fast (bench_render).
 //
 // Ray casting: Embree 3 (CPU ray casting of primary rays), chosen over Mesa offscreen OpenGL (OSMesa or
 // EGL surfaceless on llvmpipe) because
