@@ -17,6 +17,7 @@ option(JODTUNE_BUILD_FUZZ "Build libFuzzer targets (needs clang)" OFF)
 # Every dependency is a Debian package; scripts/setup installs the missing ones.
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(draco REQUIRED)
+find_package(meshoptimizer REQUIRED)
 find_package(OpenMesh REQUIRED)
 find_package(CGAL REQUIRED)
 find_package(TBB REQUIRED)

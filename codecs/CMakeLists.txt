@@ -1,2 +1,2 @@
-# Draco encoding/decoding and the .drc/.glb containers.
-jodtune_module(codecs DEPS jodtune_core draco::draco TBB::tbb)
+# Draco encoding/decoding and the .drc/.glb containers; EXT_meshopt_compression encoding (meshoptimizer).
+jodtune_module(codecs DEPS jodtune_core draco::draco meshoptimizer::meshoptimizer TBB::tbb)

@@ -9,17 +9,11 @@
 #include <utility>
 #include <vector>
 
+#include "codecs/position_grid.h"
 #include "core/draco_primitive.h"
 #include "core/primitive_geometry.h"
 
 namespace jt::codecs {
-
-// Draco's explicit quantization box for positions. Primitives quantized on one shared box land on one
-// shared lattice, so vertices that coincide in the input (meshes that touch) still coincide decoded.
-struct PositionGrid {
-  std::array<float, 3> origin{};
-  float range = 0;  // edge of the cube; every position must lie in [origin, origin + range]
-};
 
 // Quantization bits per kind of attribute, 0-30; 0 = lossless (no quantization). Integer attributes
 // (JOINTS_n, normalized-integer colours or weights, ...) are never quantized: Draco only quantizes

@@ -6,11 +6,10 @@
 #include <cmath>
 #include <cstring>
 
+#include "core/component_values.h"
 #include "core/mesh_io.h"
 
-namespace jt::gltf {
-
-using nlohmann::json;
+namespace jt {
 
 namespace {
 
@@ -20,6 +19,8 @@ float load(const char* p) {
   std::memcpy(&v, p, sizeof v);
   return static_cast<float>(v);
 }
+
+}  // namespace
 
 // One component as a float, normalized integers mapped as glTF §3.11 prescribes.
 float decode_component(const char* p, int component_type, bool normalized) {
@@ -39,7 +40,9 @@ float decode_component(const char* p, int component_type, bool normalized) {
   }
 }
 
-}  // namespace
+namespace gltf {
+
+using nlohmann::json;
 
 int component_size(int t) {
   switch (t) {
@@ -290,4 +293,5 @@ std::vector<std::uint32_t> triangle_list(std::vector<std::uint32_t> idx, int mod
   return out;
 }
 
-}  // namespace jt::gltf
+}  // namespace gltf
+}  // namespace jt

@@ -1,6 +1,7 @@
 // Reading a whole glTF 2.0 asset (glTF 2.0 specification; KHR_draco_mesh_compression for compressed
-// primitives). The document is checked as a whole first (views, accessors, node graph, skins,
-// images), then every triangle primitive that can be written back without loss is decoded.
+// primitives, EXT_meshopt_compression for compressed buffer views, decoded as the buffers load). The document
+// is checked as a whole first (views, accessors, node graph, skins, images), then every triangle primitive
+// that can be written back without loss is decoded.
 #include "core/gltf_asset.h"
 
 #include <Eigen/Geometry>
@@ -15,6 +16,7 @@
 #include "core/gltf_skin.h"
 #include "core/image_info.h"
 #include "core/mesh_io.h"
+#include "core/meshopt_views.h"
 
 namespace jt {
 
@@ -88,10 +90,6 @@ class AssetReader {
         if (!e.is_string()) d_.fail(std::string(key) + " holds a value that is not a string");
     for (const json& e : d_.array("extensionsRequired")) {
       const std::string ext = e.get<std::string>();
-      if (ext == "EXT_meshopt_compression")
-        d_.fail(
-            "required extension EXT_meshopt_compression is not supported (its buffers need meshoptimizer's "
-            "decoder); decompress the asset first, e.g. with gltfpack -noq or gltf-transform copy");
       if (!is_supported_required_extension(ext)) d_.fail("required extension " + ext + " is not supported");
     }
   }
@@ -104,8 +102,16 @@ class AssetReader {
       if (!buffers[b].contains("byteLength")) d_.fail(what + " has no byteLength");
       const std::uint64_t declared = d_.uint_or(buffers[b], "byteLength", 0, what);
       std::string bytes;
+      if (!buffers[b].contains("uri") && !(b == 0 && has_bin)) {
+        // EXT_meshopt_compression's fallback: a buffer with no data that compressed views decode
+        // into; decode_meshopt_views sizes it and refuses any other view in it.
+        if (!uses_meshopt()) d_.fail(what + " has no uri and there is no GLB BIN chunk for it");
+        placeholder_.push_back(1);
+        a_.buffers.emplace_back();
+        continue;
+      }
+      placeholder_.push_back(0);
       if (!buffers[b].contains("uri")) {
-        if (b != 0 || !has_bin) d_.fail(what + " has no uri and there is no GLB BIN chunk for it");
         bytes = std::string(bin);
       } else {
         if (!buffers[b]["uri"].is_string()) d_.fail(what + ": uri is not a string");
@@ -118,6 +124,13 @@ class AssetReader {
       bytes.resize(declared);
       a_.buffers.push_back(std::move(bytes));
     }
+    gltf::decode_meshopt_views(a_.doc, a_.buffers, placeholder_, a_.name);
+  }
+
+  bool uses_meshopt() const {
+    for (const json& e : d_.array("extensionsUsed"))
+      if (e == "EXT_meshopt_compression") return true;
+    return false;
   }
 
   gltf::ResolvedUri resolve(const std::string& uri, const std::string& what) {
@@ -558,6 +571,12 @@ class AssetReader {
     auto add = [&](std::size_t a) {
       const json& acc = a_.doc["accessors"][a];
       if (!acc.contains("bufferView")) return;
+      // A compressed view is stored whole, as its stream, whichever of its bytes an accessor reads.
+      const std::size_t view = acc["bufferView"].get<std::size_t>();
+      if (gltf::is_meshopt_view(a_.doc["bufferViews"][view])) {
+        out.push_back({view, 0, gltf::meshopt_stream(a_.doc["bufferViews"][view], a_.buffers).size()});
+        return;
+      }
       const std::size_t begin = acc.value("byteOffset", std::size_t(0));
       out.push_back({acc["bufferView"].get<std::size_t>(), begin, begin + d_.span_bytes(a)});
     };
@@ -664,6 +683,7 @@ class AssetReader {
   gltf::Document d_;
   UriPolicy uris_;
   std::vector<std::size_t> parent_;
+  std::vector<char> placeholder_;  // per buffer: EXT_meshopt_compression's fallback, no data of its own
   std::vector<std::pair<std::size_t, std::size_t>> skin_of_mesh_;
 };
 
@@ -678,10 +698,10 @@ GltfAsset read(GltfAsset asset, std::string_view json_text, std::string_view bin
 }  // namespace
 
 bool is_supported_required_extension(const std::string& ext) {
-  static const char* const kExact[] = {"KHR_draco_mesh_compression", "KHR_mesh_quantization",
-                                       "KHR_texture_transform",      "KHR_texture_basisu",
-                                       "EXT_texture_webp",           "KHR_lights_punctual",
-                                       "EXT_mesh_gpu_instancing",    "KHR_materials_variants"};
+  static const char* const kExact[] = {
+      "KHR_draco_mesh_compression", "EXT_meshopt_compression", "KHR_mesh_quantization",
+      "KHR_texture_transform",      "KHR_texture_basisu",      "EXT_texture_webp",
+      "KHR_lights_punctual",        "EXT_mesh_gpu_instancing", "KHR_materials_variants"};
   for (const char* k : kExact)
     if (ext == k) return true;
   return starts_with(ext, "KHR_materials_");

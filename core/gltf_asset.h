@@ -3,7 +3,7 @@
 // index, range and count against what the file can back before anything is decoded (Draco's own
 // glTF importer trusts them and has crashed on malformed input, so it is not used).
 // Specification: The Khronos Group, "glTF 2.0 Specification" (2021), and the KHR_draco_mesh_compression,
-// KHR_mesh_quantization and KHR_texture_transform extension specifications.
+// EXT_meshopt_compression, KHR_mesh_quantization and KHR_texture_transform extension specifications.
 #pragma once
 
 #include <Eigen/Core>
@@ -87,7 +87,9 @@ struct GltfAsset {
   bool binary = false;
   std::filesystem::path folder;  // of a .gltf, where its relative URIs resolve
   nlohmann::json doc;
-  std::vector<std::string> buffers;  // bytes of every buffer
+  // Bytes of every buffer; EXT_meshopt_compression's views already decoded into them (a fallback
+  // buffer with no data holds its views' decoded bytes, zeros elsewhere), their streams kept.
+  std::vector<std::string> buffers;
   std::vector<AssetImage> images;    // one per doc["images"]
   std::vector<AssetPrimitive> primitives;
   std::vector<MeshInstance> instances;  // default scene (or every root node when there is none)

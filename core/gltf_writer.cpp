@@ -1,9 +1,11 @@
 // glTF 2.0 writer that changes only the replaced primitives (see gltf_writer.h). Indices of
 // accessors and buffer views are renumbered after compaction, and every place the core
 // specification and the known extensions (KHR_draco_mesh_compression, EXT_mesh_gpu_instancing,
-// EXT_structural_metadata) refer to them is remapped. An extension the writer does not know may
-// refer to them too, so while one is present nothing is compacted: every accessor and buffer view
-// keeps its index (the new ones come after), and the warning says why the file keeps them.
+// EXT_structural_metadata) refer to them is remapped. EXT_meshopt_compression views keep their
+// streams (EXT_meshopt_compression specification): each stream is copied into the one buffer and
+// the view it decodes to placed in a second buffer without data, marked as the fallback. An extension the
+// writer does not know may refer to them too, so while one is present nothing is compacted: every accessor
+// and buffer view keeps its index (the new ones come after), and the warning says why the file keeps them.
 #include "core/gltf_writer.h"
 
 #include <algorithm>
@@ -16,6 +18,7 @@
 #include "core/gltf_document.h"
 #include "core/gltf_uri.h"
 #include "core/mesh_io.h"
+#include "core/meshopt_views.h"
 
 namespace jt {
 
@@ -41,20 +44,12 @@ const char* type_name(int components) {
 // Extensions that name no accessor or buffer view (they refer to textures, images, materials,
 // nodes, or to attributes by semantic), or whose references this writer remaps.
 bool extension_known_to_writer(const std::string& ext) {
-  static const char* const kKnown[] = {"KHR_draco_mesh_compression",
-                                       "EXT_mesh_gpu_instancing",
-                                       "EXT_structural_metadata",
-                                       "EXT_mesh_features",
-                                       "EXT_instance_features",
-                                       "KHR_mesh_quantization",
-                                       "KHR_texture_transform",
-                                       "KHR_texture_basisu",
-                                       "EXT_texture_webp",
-                                       "EXT_texture_avif",
-                                       "KHR_lights_punctual",
-                                       "KHR_materials_variants",
-                                       "KHR_xmp_json_ld",
-                                       "KHR_animation_pointer"};
+  static const char* const kKnown[] = {
+      "KHR_draco_mesh_compression", "EXT_meshopt_compression", "EXT_mesh_gpu_instancing",
+      "EXT_structural_metadata",    "EXT_mesh_features",       "EXT_instance_features",
+      "KHR_mesh_quantization",      "KHR_texture_transform",   "KHR_texture_basisu",
+      "EXT_texture_webp",           "EXT_texture_avif",        "KHR_lights_punctual",
+      "KHR_materials_variants",     "KHR_xmp_json_ld",         "KHR_animation_pointer"};
   for (const char* k : kKnown)
     if (ext == k) return true;
   return ext.rfind("KHR_materials_", 0) == 0;
@@ -118,6 +113,10 @@ struct Builder {
   bool sizes_only = false;
   std::string bin = {};
   std::size_t bin_size = 0;
+  // EXT_meshopt_compression: the streams go into the buffer (bin), the views they decode to into
+  // buffer 1, which has no data (the extension is then required, as its specification says).
+  std::size_t fallback_size = 0;
+  bool quantized = false;  // a written accessor needs KHR_mesh_quantization
   json views = json::array(), accessors = json::array();
 
   void mark_accessor(const json& v) {
@@ -200,6 +199,30 @@ struct Builder {
     return views.size() - 1;
   }
 
+  // Appends a compressed view: its stream to the buffer (4-byte aligned), its decoded bytes'
+  // place to the fallback buffer, keeping `phase` there as add_view does. `view` carries the
+  // extension object, whose buffer and byteOffset are set here.
+  std::size_t add_meshopt_view(std::string_view stream, std::size_t phase, json view) {
+    while (bin_size % 4 != 0) {
+      if (!sizes_only) bin.push_back('\0');
+      ++bin_size;
+    }
+    json& ext = view["extensions"]["EXT_meshopt_compression"];
+    ext["buffer"] = 0;
+    ext["byteOffset"] = bin_size;
+    ext["byteLength"] = stream.size();
+    if (ext["byteOffset"] == 0) ext.erase("byteOffset");
+    if (!sizes_only) bin.append(stream.data(), stream.size());
+    bin_size += stream.size();
+    while (fallback_size % 4 != phase % 4) ++fallback_size;
+    view["buffer"] = 1;
+    view["byteOffset"] = fallback_size;
+    if (view["byteOffset"] == 0) view.erase("byteOffset");
+    fallback_size += view["byteLength"].get<std::size_t>();
+    views.push_back(std::move(view));
+    return views.size() - 1;
+  }
+
   void copy_kept() {
     view_map.assign(keep_view.size(), kNone);
     for (std::size_t v = 0; v < keep_view.size(); ++v) {
@@ -207,6 +230,10 @@ struct Builder {
       const json& old = asset.doc["bufferViews"][v];
       const std::size_t b = old["buffer"].get<std::size_t>(),
                         offset = old.value("byteOffset", std::size_t(0));
+      if (gltf::is_meshopt_view(old)) {  // written back as it came in: the same stream
+        view_map[v] = add_meshopt_view(gltf::meshopt_stream(old, asset.buffers), offset, old);
+        continue;
+      }
       const std::string_view bytes =
           std::string_view(asset.buffers[b]).substr(offset, old["byteLength"].get<std::size_t>());
       view_map[v] = add_view(bytes, offset, old);
@@ -309,6 +336,52 @@ struct Builder {
     }
   }
 
+  // A primitive as EXT_meshopt_compression views (core/meshopt_views.h): one accessor per view,
+  // shaped as `g`'s attribute, the indices last.
+  void write_meshopt(json& prim, const PrimitiveGeometry& g, const MeshoptPrimitive& m) {
+    if (m.views.size() != g.attributes.size() + 1)
+      throw std::invalid_argument(
+          "serialize_asset: a meshopt replacement needs one view per attribute and one for indices");
+    auto view_of = [&](const MeshoptView& mv, bool vertex_data) {
+      json ext = {{"byteLength", mv.stream.size()},
+                  {"byteStride", mv.byte_stride},
+                  {"count", mv.count},
+                  {"mode", meshopt_mode_name(mv.mode)}};
+      if (mv.filter != MeshoptFilter::None) ext["filter"] = meshopt_filter_name(mv.filter);
+      json view = {{"byteLength", mv.decoded_bytes()}};
+      if (vertex_data) view["byteStride"] = mv.byte_stride;
+      if (mv.target) view["target"] = mv.target;
+      view["extensions"]["EXT_meshopt_compression"] = ext;
+      geometry_bytes += mv.stream.size();
+      return add_meshopt_view(
+          std::string_view(reinterpret_cast<const char*>(mv.stream.data()), mv.stream.size()), 0, view);
+    };
+    json attributes = json::object();
+    for (std::size_t i = 0; i < g.attributes.size(); ++i) {
+      const VertexAttribute& attr = g.attributes[i];
+      const std::size_t a = new_accessor(attr, attr.count(), attr.semantic == "POSITION");
+      accessors[a]["bufferView"] = view_of(m.views[i], true);
+      attributes[attr.semantic] = a;
+      // Integer normals and tangents are KHR_mesh_quantization's; other semantics' types are core.
+      if ((attr.semantic == "NORMAL" || attr.semantic == "TANGENT" || attr.semantic == "POSITION") &&
+          attr.component_type != ComponentType::Float)
+        quantized = true;
+    }
+    const MeshoptView& iv = m.views.back();
+    VertexAttribute idx;
+    idx.components = 1;
+    idx.component_type = iv.byte_stride == 2 ? ComponentType::Uint16 : ComponentType::Uint32;
+    const std::size_t a = new_accessor(idx, g.indices.size(), false);
+    accessors[a]["bufferView"] = view_of(iv, false);
+    prim["attributes"] = attributes;
+    prim["indices"] = a;
+    prim["mode"] = 4;
+    if (prim.contains("extensions")) {
+      prim["extensions"].erase("KHR_draco_mesh_compression");
+      if (prim["extensions"].empty()) prim.erase("extensions");
+    }
+  }
+
   void rewrite_primitives() {
     for_each_primitive([&](json& prim, const AssetPrimitive&, const DracoReplacement* r) {
       if (!r) {
@@ -323,6 +396,10 @@ struct Builder {
         return;
       }
       const PrimitiveGeometry& g = *r->decoded;
+      if (r->meshopt) {
+        write_meshopt(prim, g, *r->meshopt);
+        return;
+      }
       if (r->stream.empty()) {
         write_plain(prim, g);
         return;
@@ -396,20 +473,28 @@ struct Builder {
     return external;
   }
 
-  // KHR_draco_mesh_compression is listed exactly when some primitive of the output uses it.
+  // KHR_draco_mesh_compression is listed exactly when some primitive of the output uses it, and
+  // EXT_meshopt_compression when some buffer view does (required: its fallback buffer has no
+  // data). KHR_mesh_quantization is added when a written accessor needs it and otherwise left as
+  // the input lists it (its other accessors may need it).
   void set_extensions() {
-    bool used = false;
+    bool draco = false;
     for_each_primitive([&](json& prim, const AssetPrimitive&, const DracoReplacement*) {
-      used =
-          used || (prim.contains("extensions") && prim["extensions"].contains("KHR_draco_mesh_compression"));
+      draco =
+          draco || (prim.contains("extensions") && prim["extensions"].contains("KHR_draco_mesh_compression"));
     });
+    list_extension("KHR_draco_mesh_compression", draco, true);
+    list_extension("EXT_meshopt_compression", fallback_size > 0, true);
+    if (quantized) list_extension("KHR_mesh_quantization", true, false);
+  }
+  void list_extension(const char* name, bool used, bool remove_unused) {
     for (const char* key : {"extensionsUsed", "extensionsRequired"}) {
       if (!used && !out.contains(key)) continue;
       json& list = out[key];
       if (!list.is_array()) list = json::array();
-      const auto at = std::find(list.begin(), list.end(), "KHR_draco_mesh_compression");
-      if (used && at == list.end()) list.push_back("KHR_draco_mesh_compression");
-      if (!used && at != list.end()) list.erase(at);
+      const auto at = std::find(list.begin(), list.end(), name);
+      if (used && at == list.end()) list.push_back(name);
+      if (!used && remove_unused && at != list.end()) list.erase(at);
       if (list.empty()) out.erase(key);
     }
   }
@@ -495,10 +580,14 @@ Builder build(const GltfAsset& asset, const AssetReplacements& replacements, Ass
   return b;
 }
 
-json buffers_entry(std::size_t bytes, const std::string& uri) {
+json buffers_entry(std::size_t bytes, const std::string& uri, std::size_t fallback) {
   json buffer = {{"byteLength", bytes}};
   if (!uri.empty()) buffer["uri"] = uri;
-  return json::array({buffer});
+  json out = json::array({buffer});
+  if (fallback)
+    out.push_back(
+        {{"byteLength", fallback}, {"extensions", {{"EXT_meshopt_compression", {{"fallback", true}}}}}});
+  return out;
 }
 
 std::size_t padded4(std::size_t n) { return (n + 3) / 4 * 4; }
@@ -512,11 +601,12 @@ AssetFiles serialize_asset(const GltfAsset& asset, const AssetReplacements& repl
   AssetFiles files;
   files.geometry_bytes = b.geometry_bytes;
   if (format == AssetFormat::Glb) {
-    if (b.bin_size) b.out["buffers"] = buffers_entry(b.bin_size, "");
+    if (b.bin_size) b.out["buffers"] = buffers_entry(b.bin_size, "", b.fallback_size);
     files.files.emplace_back(stem + ".glb", glb_container(b.out.dump(), b.bin));
   } else {
     const std::string bin_name = stem + ".bin";
-    if (b.bin_size) b.out["buffers"] = buffers_entry(b.bin_size, gltf::percent_encode_path(bin_name));
+    if (b.bin_size)
+      b.out["buffers"] = buffers_entry(b.bin_size, gltf::percent_encode_path(bin_name), b.fallback_size);
     files.files.emplace_back(stem + ".gltf", b.out.dump(1) + "\n");
     if (b.bin_size) files.files.emplace_back(bin_name, std::move(b.bin));
     for (const auto& e : external) files.files.push_back(e);
@@ -529,10 +619,11 @@ std::size_t serialized_size(const GltfAsset& asset, const AssetReplacements& rep
   std::vector<std::pair<std::string, std::string>> external;
   Builder b = build(asset, replacements, format, true, stem, external);
   if (format == AssetFormat::Glb) {
-    if (b.bin_size) b.out["buffers"] = buffers_entry(b.bin_size, "");
+    if (b.bin_size) b.out["buffers"] = buffers_entry(b.bin_size, "", b.fallback_size);
     return 12 + 8 + padded4(b.out.dump().size()) + (b.bin_size ? 8 + padded4(b.bin_size) : 0);
   }
-  if (b.bin_size) b.out["buffers"] = buffers_entry(b.bin_size, gltf::percent_encode_path(stem + ".bin"));
+  if (b.bin_size)
+    b.out["buffers"] = buffers_entry(b.bin_size, gltf::percent_encode_path(stem + ".bin"), b.fallback_size);
   std::size_t total = b.out.dump(1).size() + 1 + b.bin_size;
   for (const auto& e : external) total += e.second.size();
   return total;

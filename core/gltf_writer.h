@@ -6,8 +6,9 @@
 // A .gltf's files all lie inside its folder, named from the input's URIs without any leading "..",
 // their URIs percent-encoded.
 // Specification: glTF 2.0 (§3.6 buffers/accessors, §3.8 URIs, §4.4 GLB), EXT_structural_metadata
-// (property tables name buffer views), and KHR_draco_mesh_compression
-// (accessors keep count, componentType, type and POSITION min/max, and have no bufferView).
+// (property tables name buffer views), KHR_draco_mesh_compression (accessors keep count,
+// componentType, type and POSITION min/max, and have no bufferView), EXT_meshopt_compression
+// (compressed views, a fallback buffer without data) and KHR_mesh_quantization (integer normals).
 #pragma once
 
 #include <cstdint>
@@ -17,15 +18,18 @@
 
 #include "core/draco_primitive.h"
 #include "core/gltf_asset.h"
+#include "core/meshopt_views.h"
 
 namespace jt {
 
-// A tuned primitive's new geometry: a Draco stream, or (stream empty) plain accessors written from
-// `decoded` in each attribute's own component type.
+// A tuned primitive's new geometry: a Draco stream; or EXT_meshopt_compression views (`meshopt`
+// set: one per attribute of `decoded`, in its order and component types, then the indices); or
+// (neither) plain accessors written from `decoded` in each attribute's own component type.
 struct DracoReplacement {
   std::vector<std::uint8_t> stream;            // the Draco bitstream; empty: write `decoded` uncompressed
   DracoAttributeIds attribute_ids;             // semantic -> Draco unique id
   const PrimitiveGeometry* decoded = nullptr;  // what the stream decodes to (counts, types, bounds)
+  const MeshoptPrimitive* meshopt = nullptr;   // set: written as these views, `stream` unused
 };
 
 // by_primitive[i] replaces asset.primitives[i] (nullptr keeps it as it is).
@@ -39,7 +43,7 @@ AssetFormat asset_format_for(const std::string& path);  // by extension; throws 
 struct AssetFiles {
   std::vector<std::pair<std::string, std::string>> files;
   std::size_t total_bytes() const;
-  std::size_t geometry_bytes = 0;  // bytes of the Draco streams written for replaced primitives
+  std::size_t geometry_bytes = 0;  // bytes of the Draco or meshopt streams written for replaced primitives
 };
 AssetFiles serialize_asset(const GltfAsset& asset, const AssetReplacements& replacements, AssetFormat format,
                            const std::string& stem);
