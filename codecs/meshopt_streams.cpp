@@ -56,6 +56,22 @@ MeshoptView triangle_view(const std::vector<std::uint32_t>& indices, std::size_t
   return v;
 }
 
+MeshoptView index_sequence_view(const std::vector<std::uint32_t>& indices, std::size_t vertices,
+                                std::size_t index_size) {
+  if (index_size != 2 && index_size != 4)
+    throw std::invalid_argument("index_sequence_view: index size 2 or 4");
+  use_index_codec_v1();
+  MeshoptView v;
+  v.stream.resize(meshopt_encodeIndexSequenceBound(indices.size(), vertices));
+  v.stream.resize(
+      meshopt_encodeIndexSequence(v.stream.data(), v.stream.size(), indices.data(), indices.size()));
+  v.count = indices.size();
+  v.byte_stride = index_size;
+  v.mode = MeshoptMode::Indices;
+  v.target = 34963;
+  return v;
+}
+
 std::vector<std::uint8_t> decode_view(const MeshoptView& view) {
   std::vector<std::uint8_t> out(view.decoded_bytes());
   int rc = 0;

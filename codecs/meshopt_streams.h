@@ -17,6 +17,10 @@ MeshoptView attribute_view(const std::vector<std::uint8_t>& bytes, std::size_t c
                            MeshoptFilter filter, int target);
 // A triangle list through the triangle codec (version 1), stored as 2- or 4-byte indices.
 MeshoptView triangle_view(const std::vector<std::uint32_t>& indices, std::size_t vertices);
+// Any index sequence (strips, lines, sparse indices) through the index codec, stored as 2- or
+// 4-byte indices (`index_size`).
+MeshoptView index_sequence_view(const std::vector<std::uint32_t>& indices, std::size_t vertices,
+                                std::size_t index_size);
 // A view's stream decoded and unfiltered: the bytes its bufferView holds. Throws MeshIoError.
 std::vector<std::uint8_t> decode_view(const MeshoptView& view);
 

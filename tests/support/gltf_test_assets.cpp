@@ -17,6 +17,7 @@
 
 #include "core/crc32.h"
 #include "core/file_bytes.h"
+#include "support/meshopt_test_assets.h"
 #include "support/png_writer.h"
 
 namespace jt::test {
@@ -809,6 +810,9 @@ std::vector<HostileFile> hostile_files(const fs::path& dir) {
   // Documents that are not glTF objects.
   add("top-level-array", "gltf", "[]");
   add("json-cut-short", "gltf", base.doc.dump().substr(0, 100));
+
+  // EXT_meshopt_compression views that lie (support/meshopt_test_assets.h).
+  add_meshopt_hostile_files(dir, out);
   return out;
 }
 

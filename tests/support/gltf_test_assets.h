@@ -142,8 +142,9 @@ struct HostileFile {
 };
 // The hostile-file corpus, written under dir: truncated and lying GLB containers, lying buffer and
 // accessor lengths, huge counts, references to nothing, node cycles, out-of-range vertex indices,
-// JSON nested 100000 deep, image headers claiming 100000 x 100000 pixels, and URIs that are absolute,
-// file:, have a scheme or leave the folder. Each is derived from a valid textured_grid(4).
+// JSON nested 100000 deep, image headers claiming 100000 x 100000 pixels, URIs that are absolute,
+// file:, have a scheme or leave the folder, and EXT_meshopt_compression views that lie or whose
+// streams are cut short. Each is derived from a valid textured_grid(4) (or its meshopt_grid).
 std::vector<HostileFile> hostile_files(const std::filesystem::path& dir);
 
 // dir/skinned_tube_and_box.glb: mesh 0 "tube", a skinned tube of radius 0.25 around the y axis
