@@ -219,8 +219,16 @@ TEST(GltfAsset, BadInputIsRefusedWithOneLineNamingTheFile) {
        nullptr, "skin 0"},
       {"unknown-required-extension", [](json& d) { d["extensionsRequired"] = {"EXT_made_up"}; }, nullptr,
        "EXT_made_up"},
-      {"meshopt", [](json& d) { d["extensionsRequired"] = {"EXT_meshopt_compression"}; }, nullptr,
-       "EXT_meshopt_compression"},
+      {"meshopt-count-lies",
+       [](json& d) {
+         d["extensionsRequired"] = d["extensionsUsed"] = {"EXT_meshopt_compression"};
+         d["bufferViews"][1]["extensions"]["EXT_meshopt_compression"] = {{"buffer", 0},
+                                                                         {"byteLength", 4},
+                                                                         {"byteStride", 12},
+                                                                         {"count", 1000000},
+                                                                         {"mode", "ATTRIBUTES"}};
+       },
+       nullptr, "EXT_meshopt_compression"},
       {"absolute-uri",
        [](json& d) {
          d["images"][0] = {{"uri", "/etc/passwd"}};
