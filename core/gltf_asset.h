@@ -90,7 +90,7 @@ struct GltfAsset {
   // Bytes of every buffer; EXT_meshopt_compression's views already decoded into them (a fallback
   // buffer with no data holds its views' decoded bytes, zeros elsewhere), their streams kept.
   std::vector<std::string> buffers;
-  std::vector<AssetImage> images;    // one per doc["images"]
+  std::vector<AssetImage> images;  // one per doc["images"]
   std::vector<AssetPrimitive> primitives;
   std::vector<MeshInstance> instances;  // default scene (or every root node when there is none)
   std::vector<AssetNode> nodes;         // one per doc["nodes"]

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "support/gltf_test_assets.h"
+#include "support/meshopt_test_assets.h"
 
 namespace {
 
@@ -31,6 +32,8 @@ const std::map<std::string, Writer>& writers() {
       {"alpha_blend", jt::test::alpha_blend_material},
       {"skinned_tube_and_box", [](const fs::path& d) { return jt::test::skinned_tube_and_box(d, 2.0); }},
       {"gpu_instanced_boxes", jt::test::gpu_instanced_boxes},
+      {"meshopt_grid", jt::test::meshopt_grid},
+      {"meshopt_skinned_strip", jt::test::meshopt_skinned_strip},
   };
   return w;
 }

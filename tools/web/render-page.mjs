@@ -1,10 +1,11 @@
 // Runs inside headless Chromium (served by render.mjs). Loads one glTF/GLB at a time with three's
-// GLTFLoader + DRACOLoader, renders it from fixed views and hands back a PNG and the raw pixels of
+// GLTFLoader + DRACOLoader + MeshoptDecoder (EXT_meshopt_compression), renders it from fixed views and hands back a PNG and the raw pixels of
 // each view. The camera is framed once, on the reference file, and reused unchanged for the others
 // so that a test file that moved, shrank or lost parts shows up as differing pixels.
 import * as THREE from 'three';
 import { GLTFLoader } from 'three/addons/loaders/GLTFLoader.js';
 import { DRACOLoader } from 'three/addons/loaders/DRACOLoader.js';
+import { MeshoptDecoder } from 'three/addons/libs/meshopt_decoder.module.js';
 
 // Unit directions from the target to the camera: front (glTF faces +Z), back three-quarter, then
 // more sides for callers that ask for more views.
@@ -41,6 +42,7 @@ function setup(size) {
   draco.setDecoderPath('/three/examples/jsm/libs/draco/');
   loader = new GLTFLoader();
   loader.setDRACOLoader(draco);
+  loader.setMeshoptDecoder(MeshoptDecoder);
 }
 
 function stats(root) {
