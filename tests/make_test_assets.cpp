@@ -13,6 +13,7 @@
 #include "core/gltf_asset.h"
 #include "core/gltf_writer.h"
 #include "support/gltf_test_assets.h"
+#include "support/meshopt_test_assets.h"
 
 namespace {
 
@@ -61,6 +62,8 @@ const std::map<std::string, Writer>& writers() {
       {"webp_textured", recoded("webp_textured.glb", jt::codecs::ImageEncoder::WebpLossless, false)},
       {"webp_fallback", recoded("webp_fallback.glb", jt::codecs::ImageEncoder::WebpLossless, true)},
       {"avif_textured", recoded("avif_textured.glb", jt::codecs::ImageEncoder::Avif, false)},
+      {"meshopt_grid", jt::test::meshopt_grid},
+      {"meshopt_skinned_strip", jt::test::meshopt_skinned_strip},
   };
   return w;
 }
