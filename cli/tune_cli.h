@@ -245,6 +245,40 @@ struct RenderedCli {
   }
 };
 
+// What tune does to a glTF asset's images (tune, tune-all and the Python module; rd and lod keep
+// them): --images, --image-encoders, --texture-fallback.
+struct ImagesCli {
+  std::string mode = to_string(ImageSearchOptions{}.mode);
+  std::string encoders = format_image_encoders(ImageSearchOptions{}.encoders);
+  bool fallback = false;
+
+  void add(CLI::App& app) {
+    app.add_option("--images", mode,
+                   "glTF assets: auto (search smaller and re-encoded images with the geometry, judged by the "
+                   "rendered JOD of the whole asset) or keep (every image byte for byte as read)")
+        ->check(CLI::IsMember({"auto", "keep"}))
+        ->capture_default_str();
+    app.add_option("--image-encoders", encoders,
+                   "formats --images auto may write: webp (EXT_texture_webp), jpeg, png, png-palette, avif "
+                   "(EXT_texture_avif)")
+        ->capture_default_str();
+    app.add_flag("--texture-fallback", fallback,
+                 "keep the original PNG/JPEG beside a WebP/AVIF choice, for viewers without the extension");
+  }
+  ImageSearchOptions options() const {
+    ImageSearchOptions o;
+    o.mode = parse_image_mode(mode);
+    try {
+      o.encoders = parse_image_encoders(encoders);
+      if (o.mode == ImageMode::Auto) encoder_choices(o.encoders);  // AVIF unavailable fails here
+    } catch (const std::invalid_argument& e) {
+      throw std::runtime_error(std::string("--image-encoders: ") + e.what());
+    }
+    o.fallback = fallback;
+    return o;
+  }
+};
+
 // Every option that shapes one tuning run (the grid, the viewing geometry, the search and the
 // appearance metric), registered and converted in one place so `tune`, `tune-all` and the Python
 // module accept exactly the same flags with the same checks.
@@ -254,6 +288,7 @@ struct TuneRunCli {
   ViewingCli viewing;
   AppearanceCli appearance;
   RenderedCli rendered;
+  ImagesCli images;
 
   void add(CLI::App& app) {
     search.add(app);
@@ -261,6 +296,7 @@ struct TuneRunCli {
     viewing.add(app);
     appearance.add(app, "accept only appearance error <= X as well as the JOD budget");
     rendered.add(app);
+    images.add(app);
   }
   TuneOptions options() const {
     TuneOptions o;
@@ -279,6 +315,7 @@ struct TuneRunCli {
     o.viewing = viewing.spec();
     o.search = search.options();
     o.search.appearance_threshold = appearance.threshold;
+    o.images = images.options();
     return o;
   }
 };

@@ -169,9 +169,22 @@ codecs::Encoded AssetSource::encode_input(const codecs::EncodeOptions& options) 
 
 std::size_t AssetSource::write(std::size_t level, const codecs::EncodeOptions& options,
                                const std::string& path) const {
+  return write(level, options, path, ImageReplacements{});
+}
+
+std::size_t AssetSource::write(std::size_t level, const codecs::EncodeOptions& options,
+                               const std::string& path, const ImageReplacements& images) const {
   const std::vector<codecs::EncodedPrimitive> prims = encode_all(level, options);
   std::vector<DracoReplacement> replacements;
-  return write_asset(*asset_, draco_slots(*asset_, prims, replacements), path);
+  return write_asset(*asset_, draco_slots(*asset_, prims, replacements), path, images);
+}
+
+std::size_t AssetSource::glb_bytes(std::size_t level, const codecs::EncodeOptions& options,
+                                   const ImageReplacements& images) const {
+  const std::vector<codecs::EncodedPrimitive> prims = encode_all(level, options);
+  std::vector<DracoReplacement> replacements;
+  return serialized_size(*asset_, draco_slots(*asset_, prims, replacements), AssetFormat::Glb, "candidate",
+                         images);
 }
 
 std::size_t AssetSource::write_uncompressed(std::size_t level, const std::string& path) const {
@@ -233,11 +246,22 @@ std::vector<AssetSource::PrimitivePair> AssetSource::primitive_pairs(
   return out;
 }
 
-AssetOutcome AssetSource::describe(std::size_t level, const codecs::EncodeOptions& options) const {
+AssetOutcome AssetSource::describe(std::size_t level, const codecs::EncodeOptions& options,
+                                   const ImageReplacements& images) const {
   const std::vector<codecs::EncodedPrimitive> prims = encode_all(level, options);
   AssetOutcome out;
   out.input_bytes = asset_->input_bytes;
-  out.image_bytes = asset_->image_bytes();
+  out.image_bytes_in = asset_->image_bytes();
+  out.image_bytes = out.image_bytes_in;
+  // A replaced image's bytes instead of the input's; with a fallback, the input's stay as well.
+  for (std::size_t i = 0; i < images.by_image.size() && i < asset_->images.size(); ++i) {
+    const ImageReplacement* r = images.by_image[i];
+    if (!r) continue;
+    const bool beside = images.fallback && (r->mime == "image/webp" || r->mime == "image/avif") &&
+                        (asset_->images[i].mime == "image/png" || asset_->images[i].mime == "image/jpeg");
+    if (!beside) out.image_bytes -= asset_->images[i].bytes.size();
+    out.image_bytes += r->bytes.size();
+  }
   out.position_step = grid_.world_side / (std::ldexp(1.0, options.qp) - 1.0);
   std::vector<DracoReplacement> replacements;
   const AssetReplacements slots = draco_slots(*asset_, prims, replacements);
@@ -284,7 +308,7 @@ AssetOutcome AssetSource::describe(std::size_t level, const codecs::EncodeOption
   for (const PrimitiveOutcome& p : out.primitives)
     if (p.tuned) out.geometry_bytes_in -= p.bytes_out;
   out.geometry_bytes_in += asset_->tuned_geometry_bytes();
-  out.output_bytes = serialized_size(*asset_, slots, AssetFormat::Glb, "candidate");
+  out.output_bytes = serialized_size(*asset_, slots, AssetFormat::Glb, "candidate", images);
   out.other_bytes = out.output_bytes - std::min(out.output_bytes, out.image_bytes + out.geometry_bytes_out);
   return out;
 }

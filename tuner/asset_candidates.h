@@ -16,6 +16,7 @@
 #include "lod/simplify_primitive.h"
 #include "tuner/attribute_plan.h"
 #include "tuner/candidate_source.h"
+#include "tuner/image_outcome.h"
 #include "tuner/position_grid.h"
 
 namespace jt::tuner {
@@ -40,12 +41,19 @@ struct PrimitiveOutcome {
 };
 
 struct AssetOutcome {
-  std::size_t input_bytes = 0, output_bytes = 0, image_bytes = 0;
+  // image_bytes: the output's images (the input's when they are kept); image_bytes_in: the input's.
+  std::size_t input_bytes = 0, output_bytes = 0, image_bytes = 0, image_bytes_in = 0;
   std::size_t geometry_bytes_in = 0, geometry_bytes_out = 0, other_bytes = 0;
   double position_step = 0.0;  // the asset grid's world-space step at the candidate's qp
   // The tuned primitive with the worst JOD of its own (index into primitives), when scored.
   std::optional<std::size_t> worst_primitive;
   std::vector<PrimitiveOutcome> primitives;
+  std::vector<ImageOutcome> images;  // one per image of the asset (finish_tune fills them in)
+  // The image search's figures, when it ran: renders, encodes, seconds, the combination's
+  // rendered JOD, the file the geometry search's choice makes with every image kept, and a note.
+  std::optional<std::size_t> images_judged, images_encoded, keep_file_bytes;
+  std::optional<double> images_seconds, images_rendered_jod;
+  std::string images_note;
 };
 
 codecs::PrimitiveBits primitive_bits(const codecs::EncodeOptions& options);
@@ -67,6 +75,12 @@ class AssetSource : public CandidateSource {
   codecs::Encoded encode_input(const codecs::EncodeOptions& options) const override;
   std::size_t write(std::size_t level, const codecs::EncodeOptions& options,
                     const std::string& path) const override;
+  // The same with some images replaced (tuner/image_search.h chooses them).
+  std::size_t write(std::size_t level, const codecs::EncodeOptions& options, const std::string& path,
+                    const ImageReplacements& images) const;
+  // The GLB bytes of that file, without writing it.
+  std::size_t glb_bytes(std::size_t level, const codecs::EncodeOptions& options,
+                        const ImageReplacements& images) const;
   std::size_t uncompressed_bytes() const override;
   std::size_t uncompressed_geometry_bytes() const override;
 
@@ -82,7 +96,9 @@ class AssetSource : public CandidateSource {
   };
   std::vector<PrimitivePair> primitive_pairs(std::size_t level, const codecs::EncodeOptions& options) const;
   // What the candidate does to each primitive and to the file's bytes. `level` SIZE_MAX is the input.
-  AssetOutcome describe(std::size_t level, const codecs::EncodeOptions& options) const;
+  // `images`: the replacements the file is written with (image_bytes is then the output's).
+  AssetOutcome describe(std::size_t level, const codecs::EncodeOptions& options,
+                        const ImageReplacements& images = {}) const;
   const GltfAsset& asset() const { return *asset_; }
   std::shared_ptr<const GltfAsset> gltf_asset() const override { return asset_; }
 

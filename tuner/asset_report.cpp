@@ -1,5 +1,6 @@
 #include "tuner/asset_report.h"
 
+#include <cmath>
 #include <cstdio>
 #include <sstream>
 
@@ -45,6 +46,36 @@ nlohmann::json asset_json(const AssetOutcome& o) {
                      {"msdm2", p.msdm2 ? nlohmann::json(*p.msdm2) : nlohmann::json(nullptr)},
                      {"fmpd", p.fmpd ? nlohmann::json(*p.fmpd) : nlohmann::json(nullptr)}});
   }
+  nlohmann::json images = nlohmann::json::array();
+  for (const ImageOutcome& i : o.images) {
+    auto side = [](const ImageSide& s) {
+      return nlohmann::json{
+          {"width", s.width}, {"height", s.height}, {"mime_type", s.mime}, {"bytes", s.bytes}};
+    };
+    images.push_back(
+        {{"image", i.image},
+         {"uses", i.uses},
+         {"in", side(i.in)},
+         {"out", side(i.out)},
+         {"kept", i.kept},
+         {"encoder", i.kept ? nlohmann::json(nullptr) : nlohmann::json(i.encoder)},
+         {"quality", i.quality ? nlohmann::json(i.quality) : nlohmann::json(nullptr)},
+         {"scale", i.scale},
+         {"psnr_db", i.psnr && std::isfinite(*i.psnr) ? nlohmann::json(*i.psnr) : nlohmann::json(nullptr)},
+         {"candidates", i.candidates},
+         {"judged", i.judged},
+         {"reason", i.reason}});
+  }
+  nlohmann::json search = nullptr;
+  if (o.images_judged)
+    search = {
+        {"judged", *o.images_judged},
+        {"encoded", o.images_encoded ? nlohmann::json(*o.images_encoded) : nlohmann::json(nullptr)},
+        {"seconds", o.images_seconds ? nlohmann::json(*o.images_seconds) : nlohmann::json(nullptr)},
+        {"rendered_jod",
+         o.images_rendered_jod ? nlohmann::json(*o.images_rendered_jod) : nlohmann::json(nullptr)},
+        {"keep_file_bytes", o.keep_file_bytes ? nlohmann::json(*o.keep_file_bytes) : nlohmann::json(nullptr)},
+        {"note", o.images_note}};
   return {
       {"input_bytes", o.input_bytes},
       {"qp_meaning",
@@ -55,6 +86,10 @@ nlohmann::json asset_json(const AssetOutcome& o) {
       {"worst_primitive", o.worst_primitive ? nlohmann::json(*o.worst_primitive) : nlohmann::json(nullptr)},
       {"output_bytes", o.output_bytes},
       {"image_bytes", o.image_bytes},
+      {"image_bytes_in", o.image_bytes_in},
+      {"image_bytes_out", o.image_bytes},
+      {"images", images},
+      {"image_search", search},
       {"geometry_bytes_in", o.geometry_bytes_in},
       {"geometry_bytes_out", o.geometry_bytes_out},
       {"other_bytes", o.other_bytes},
@@ -66,11 +101,38 @@ std::string asset_summary(const AssetOutcome& o) {
   char buf[256];
   std::snprintf(buf, sizeof buf,
                 "asset: file %zu -> %zu bytes (%.1f%% saved); geometry %zu -> %zu bytes (%.1f%% saved); "
-                "images %zu bytes kept\n",
+                "images %zu -> %zu bytes%s\n",
                 o.input_bytes, o.output_bytes, saved_percent(o.input_bytes, o.output_bytes),
                 o.geometry_bytes_in, o.geometry_bytes_out,
-                saved_percent(o.geometry_bytes_in, o.geometry_bytes_out), o.image_bytes);
+                saved_percent(o.geometry_bytes_in, o.geometry_bytes_out), o.image_bytes_in, o.image_bytes,
+                o.image_bytes == o.image_bytes_in ? " (kept)" : "");
   out << buf;
+  if (o.images_rendered_jod) {
+    std::snprintf(
+        buf, sizeof buf,
+        "  images: whole asset rendered JOD %.3f with them; %zu combinations rendered, %zu candidates "
+        "encoded, %.1f s\n",
+        *o.images_rendered_jod, o.images_judged.value_or(0), o.images_encoded.value_or(0),
+        o.images_seconds.value_or(0.0));
+    out << buf;
+  }
+  for (const ImageOutcome& i : o.images) {
+    std::string uses;
+    for (const std::string& u : i.uses) uses += (uses.empty() ? "" : ", ") + u;
+    if (i.kept) {
+      std::snprintf(buf, sizeof buf, "  image %zu (%s): %ux%u %s %zu bytes; ", i.image,
+                    uses.empty() ? "unused" : uses.c_str(), i.in.width, i.in.height, i.in.mime.c_str(),
+                    i.in.bytes);
+      out << buf << i.reason << "\n";
+    } else {
+      std::snprintf(buf, sizeof buf, "  image %zu (%s): %ux%u %s %zu -> %ux%u %s", i.image, uses.c_str(),
+                    i.in.width, i.in.height, i.in.mime.c_str(), i.in.bytes, i.out.width, i.out.height,
+                    i.encoder.c_str());
+      out << buf;
+      if (i.quality) out << " q" << i.quality;
+      out << " " << i.out.bytes << " bytes\n";
+    }
+  }
   for (const PrimitiveOutcome& p : o.primitives) {
     if (!p.tuned)
       out << "  mesh " << p.mesh << " primitive " << p.primitive << " kept as it was: " << p.reason << "\n";

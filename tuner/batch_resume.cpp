@@ -87,6 +87,12 @@ json options_fingerprint(const BatchOptions& o) {
             {"margin", r.viewing.margin},
             {"samples_per_side", r.settings.samples_per_side}}},
           {"check_rendered", t.check_rendered},
+          {"images",
+           {{"mode", to_string(t.images.mode)},
+            {"encoders", t.images.encoders},
+            {"qualities", t.images.qualities},
+            {"min_side", t.images.min_side},
+            {"fallback", t.images.fallback}}},
           {"write_files", o.write_files},
           {"best_effort", o.best_effort},
           {"confine_uris", o.uris.confine}};

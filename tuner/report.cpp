@@ -133,7 +133,13 @@ nlohmann::json tune_report(const InputFacts& input, const TuneOptions& options, 
       {"quantization_type", g.params ? g.params->types.quantization : retarget::TypeTable{}.quantization},
       {"simplification_type",
        g.params ? g.params->types.simplification : retarget::TypeTable{}.simplification},
-      {"params", g.params ? nlohmann::json(g.params->path) : nlohmann::json("shipped")}};
+      {"params", g.params ? nlohmann::json(g.params->path) : nlohmann::json("shipped")},
+      {"images",
+       {{"mode", to_string(options.images.mode)},
+        {"encoders", options.images.encoders},
+        {"qualities", options.images.qualities},
+        {"min_side", options.images.min_side},
+        {"fallback", options.images.fallback}}}};
   if (result.rendered) {
     const RenderedOptions& ro = *result.rendered;
     report["parameters"]["rendered"] = {{"views", ro.views},
@@ -201,7 +207,8 @@ nlohmann::json tune_report(const InputFacts& input, const TuneOptions& options, 
   const TuneTimings& t = result.timings;
   report["timings"] = {{"levels_seconds", t.levels},       {"encode_seconds", t.encode},
                        {"reference_seconds", t.reference}, {"scoring_seconds", t.scoring},
-                       {"baselines_seconds", t.baselines}, {"total_seconds", t.total}};
+                       {"baselines_seconds", t.baselines}, {"images_seconds", t.images},
+                       {"total_seconds", t.total}};
   return report;
 }
 
@@ -251,6 +258,12 @@ std::string tune_summary(const InputFacts& input, const TuneOptions& options, co
                 format_bytes(c.bytes).c_str(), to_string(options.grid.container).c_str(), c.judgement.jod,
                 c.judgement.decided_metric.c_str(), c.judgement.extrapolated ? ", extrapolated" : "");
   out << buf;
+  if (result.images && result.images->any_replaced() && result.images->rendered_jod) {
+    std::snprintf(buf, sizeof buf,
+                  "  with its images tuned: %s (glb), rendered JOD %.3f for the whole asset\n",
+                  format_bytes(result.images->file_bytes).c_str(), *result.images->rendered_jod);
+    out << buf;
+  }
   // Under the rendered JOD the JOD above is the rendered one; say only which view decided.
   const bool rendered_decides = options.grid.metric == MetricChoice::Cvvdp;
   if (c.rendered) {

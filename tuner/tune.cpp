@@ -3,6 +3,8 @@
 #include <chrono>
 #include <stdexcept>
 
+#include "tuner/asset_candidates.h"
+
 namespace jt::tuner {
 
 namespace {
@@ -130,8 +132,18 @@ TuneRun tune(const Mesh& mesh, const TuneOptions& options, std::unique_ptr<Candi
     out.candidates[*out.chosen] = grid.record(out.candidate_index[*out.chosen]);
   }
 
+  const auto* asset_source = dynamic_cast<const AssetSource*>(&grid.source());
+  if (out.chosen && out.within_budget && asset_source && options.images.mode == ImageMode::Auto) {
+    const auto images_start = std::chrono::steady_clock::now();
+    out.images = search_images(grid, *asset_source, out.candidates, out.candidate_index, *out.chosen,
+                               options.search, options.images);
+    out.chosen = out.images->geometry;
+    out.timings.images = seconds_since(images_start);
+  }
+
   if (out.chosen) {
-    const std::size_t chosen_bytes = out.candidates[*out.chosen].bytes;
+    std::size_t chosen_bytes = out.candidates[*out.chosen].bytes;
+    if (out.images && out.images->any_replaced()) chosen_bytes = out.images->file_bytes;
     const std::size_t chosen_geometry = out.candidates[*out.chosen].drc_bytes;
     for (Baseline& b : out.baselines) {
       b.saved_bytes = static_cast<long long>(b.bytes) - static_cast<long long>(chosen_bytes);
@@ -160,7 +172,13 @@ codecs::EncodeOptions TuneRun::chosen_options() const {
 
 std::size_t TuneRun::write_chosen(const std::string& path) const {
   if (!result.chosen || !grid) throw std::runtime_error(path + ": no candidate to write");
-  return grid->write(result.candidate_index[*result.chosen], path);
+  const GridIndex& c = result.candidate_index[*result.chosen];
+  if (result.images && result.images->any_replaced()) {
+    const auto* asset_source = dynamic_cast<const AssetSource*>(&grid->source());
+    if (!asset_source) throw std::logic_error("image replacements for a source that is not an asset");
+    return asset_source->write(c.level, chosen_options(), path, result.images->slots());
+  }
+  return grid->write(c, path);
 }
 
 }  // namespace jt::tuner

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "tuner/candidate_grid.h"
+#include "tuner/image_search.h"
 #include "tuner/search.h"
 #include "tuner/viewing_spec.h"
 
@@ -24,6 +25,8 @@ struct TuneOptions {
   // tune --check cvvdp: the chosen candidate and the baselines get their rendered JOD, which does
   // not change the choice.
   bool check_rendered = false;
+  // glTF assets: keep the images, or search them with the geometry under the rendered JOD.
+  ImageSearchOptions images;
   // Called after every scoring round with (candidates scored so far, grid size).
   std::function<void(std::size_t, std::size_t)> progress;
 };
@@ -51,7 +54,7 @@ struct Baseline {
 };
 
 struct TuneTimings {
-  double levels = 0, encode = 0, reference = 0, scoring = 0, baselines = 0, total = 0;
+  double levels = 0, encode = 0, reference = 0, scoring = 0, baselines = 0, images = 0, total = 0;
 };
 
 struct TuneResult {
@@ -71,13 +74,17 @@ struct TuneResult {
   TuneTimings timings;
   // The rendered JOD's settings, with the resolved camera and display, when it was used.
   std::optional<RenderedOptions> rendered;
+  // glTF assets under --images auto: what the image search chose. `chosen` is then its geometry,
+  // and the baselines' savings are against its file.
+  std::optional<ImageSearchResult> images;
 };
 
 // The grid stays alive so the chosen candidate can be written.
 struct TuneRun {
   TuneResult result;
   std::unique_ptr<CandidateGrid> grid;
-  std::size_t write_chosen(const std::string& path) const;  // bytes written; throws when nothing was chosen
+  // Bytes written, with the image search's images; throws when nothing was chosen.
+  std::size_t write_chosen(const std::string& path) const;
   // The chosen candidate's settings (qp and the rest), for describing it.
   codecs::EncodeOptions chosen_options() const;
 };

@@ -49,7 +49,22 @@ TuneOutput finish_tune(const TuneInput& input, const std::string& input_path, co
   const auto* asset_source = dynamic_cast<const AssetSource*>(&run.grid->source());
   if (asset_source && r.chosen) {
     const std::size_t level = r.candidate_index[*r.chosen].level;
-    o.asset = asset_source->describe(level, run.chosen_options());
+    o.asset = asset_source->describe(level, run.chosen_options(),
+                                     r.images ? r.images->slots() : ImageReplacements{});
+    AssetOutcome& a = *o.asset;
+    if (r.images) {
+      a.images = r.images->images;
+      a.images_judged = r.images->judged;
+      a.images_encoded = r.images->encoded;
+      a.images_seconds = r.images->seconds;
+      a.images_rendered_jod = r.images->rendered_jod;
+      a.keep_file_bytes = r.images->keep_file_bytes;
+      a.images_note = r.images->note;
+    } else {
+      a.images = kept_images(asset_source->asset(), options.images.mode == ImageMode::Keep
+                                                        ? "kept: images are kept as read (image mode keep)"
+                                                        : "kept: no candidate within budget to build on");
+    }
     if (o.asset->primitives.size() > 1) score_primitives(*asset_source, level, run, options, *o.asset);
   }
   if (!out.empty() && ship && r.chosen) {

@@ -1,0 +1,132 @@
+#include "tuner/image_candidate_set.h"
+
+#include <tbb/parallel_for.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+
+namespace jt::tuner {
+
+namespace {
+
+// Channel c (0-3 = R, G, B, A) of a pixel of any channel count.
+inline double channel(const std::uint8_t* p, int channels, int c) {
+  if (c == 3) return channels == 2 ? p[1] : channels == 4 ? p[3] : 255.0;
+  return channels <= 2 ? p[0] : p[c];
+}
+
+bool any_alpha(const Image8& image) {
+  if (image.channels != 2 && image.channels != 4) return false;
+  for (std::size_t i = std::size_t(image.channels) - 1; i < image.pixels.size();
+       i += std::size_t(image.channels))
+    if (image.pixels[i] != 255) return true;
+  return false;
+}
+
+}  // namespace
+
+std::string ImageCandidate::describe() const {
+  if (keep) return "kept";
+  char buf[128];
+  if (quality > 0)
+    std::snprintf(buf, sizeof buf, "%s q%d at %.2f (%ux%u)", codecs::encoder_name(encoder), quality, scale,
+                  image.width, image.height);
+  else
+    std::snprintf(buf, sizeof buf, "%s at %.2f (%ux%u)", codecs::encoder_name(encoder), scale, image.width,
+                  image.height);
+  return buf;
+}
+
+double magnified_psnr(const Image8& original, const Image8& candidate, bool alpha) {
+  const int channels = alpha ? 4 : 3;
+  const int W = original.width, H = original.height, w = candidate.width, h = candidate.height;
+  if (W <= 0 || H <= 0 || w <= 0 || h <= 0) return 0.0;
+  double sum = 0;
+  for (int y = 0; y < H; ++y) {
+    // Texel centres at half-integers, as the renderer samples, clamped at the edges.
+    const double fy = std::clamp((y + 0.5) * h / H - 0.5, 0.0, double(h - 1));
+    const int y0 = int(fy), y1 = std::min(y0 + 1, h - 1);
+    const double ty = fy - y0;
+    for (int x = 0; x < W; ++x) {
+      const double fx = std::clamp((x + 0.5) * w / W - 0.5, 0.0, double(w - 1));
+      const int x0 = int(fx), x1 = std::min(x0 + 1, w - 1);
+      const double tx = fx - x0;
+      const std::uint8_t* o = original.at(x, y);
+      const std::uint8_t *a = candidate.at(x0, y0), *b = candidate.at(x1, y0), *c = candidate.at(x0, y1),
+                         *d = candidate.at(x1, y1);
+      for (int k = 0; k < channels; ++k) {
+        const int n = candidate.channels;
+        const double v = (1 - ty) * ((1 - tx) * channel(a, n, k) + tx * channel(b, n, k)) +
+                         ty * ((1 - tx) * channel(c, n, k) + tx * channel(d, n, k));
+        const double e = v - channel(o, original.channels, k);
+        sum += e * e;
+      }
+    }
+  }
+  const double mse = sum / (double(W) * double(H) * channels);
+  return mse > 0 ? 10.0 * std::log10(255.0 * 255.0 / mse) : std::numeric_limits<double>::infinity();
+}
+
+ImageCandidateSet image_candidate_set(const AssetImage& image, std::size_t index, const codecs::ImageUse& use,
+                                      const Image8& decoded, const ImageSearchOptions& options,
+                                      const std::string& name) {
+  const auto start = std::chrono::steady_clock::now();
+  ImageCandidateSet set;
+  set.image = index;
+  set.use = use;
+  set.has_alpha = any_alpha(decoded);
+  const bool judge_alpha = use.alpha && set.has_alpha;
+  std::vector<ImageCandidate> all;
+  for (double scale :
+       image_scales(std::uint32_t(decoded.width), std::uint32_t(decoded.height), options.min_side))
+    for (const EncoderChoice& e : encoder_choices(options.encoders)) {
+      if (!codecs::encoder_refusal(use, e.encoder, set.has_alpha).empty()) continue;
+      // A palette keeps colours, not vectors or independent data channels.
+      if (e.encoder == codecs::ImageEncoder::PngPalette && use.kind() != codecs::ImageKind::Color) continue;
+      const std::vector<int> qualities = e.lossy ? options.qualities : std::vector<int>{0};
+      for (int q : qualities) {
+        ImageCandidate c;
+        c.encoder = e.encoder;
+        c.quality = q;
+        c.scale = scale;
+        all.push_back(c);
+      }
+    }
+  tbb::parallel_for(std::size_t(0), all.size(), [&](std::size_t i) {
+    ImageCandidate& c = all[i];
+    c.image = codecs::encode_image_candidate(decoded, use, c.scale, c.encoder, c.quality, name);
+    c.bytes = c.image.bytes.size();
+    // Only candidates smaller than the original can be chosen: score no others.
+    if (c.bytes < image.bytes.size())
+      c.psnr = magnified_psnr(decoded, decode_image(c.image.bytes, name + " (candidate)"), judge_alpha);
+  });
+  set.encoded = all.size();
+  std::vector<ImageCandidate> smaller;
+  for (ImageCandidate& c : all)
+    if (c.bytes < image.bytes.size()) smaller.push_back(std::move(c));
+  // Cheapest first; at equal bytes the better score first, so the reduction keeps it.
+  std::sort(smaller.begin(), smaller.end(), [](const ImageCandidate& a, const ImageCandidate& b) {
+    return a.bytes != b.bytes ? a.bytes < b.bytes : a.psnr > b.psnr;
+  });
+  double best = -std::numeric_limits<double>::infinity();
+  for (ImageCandidate& c : smaller) {
+    if (!(c.psnr > best)) continue;  // a cheaper candidate already scores at least as well
+    best = c.psnr;
+    set.line.push_back(std::move(c));
+  }
+  ImageCandidate keep;
+  keep.keep = true;
+  keep.bytes = image.bytes.size();
+  keep.image.mime = image.mime;
+  keep.image.width = image.width;
+  keep.image.height = image.height;
+  // A lossless candidate at full size scores infinity too, and is smaller: the original is then
+  // never needed, but stays last so the line always ends at "as read".
+  set.line.push_back(std::move(keep));
+  set.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return set;
+}
+
+}  // namespace jt::tuner
