@@ -69,20 +69,16 @@ double magnified_psnr(const Image8& original, const Image8& candidate, bool alph
   return mse > 0 ? 10.0 * std::log10(255.0 * 255.0 / mse) : std::numeric_limits<double>::infinity();
 }
 
-ImageCandidateSet image_candidate_set(const AssetImage& image, std::size_t index, const codecs::ImageUse& use,
-                                      const Image8& decoded, const ImageSearchOptions& options,
-                                      const std::string& name) {
-  const auto start = std::chrono::steady_clock::now();
-  ImageCandidateSet set;
-  set.image = index;
-  set.use = use;
-  set.has_alpha = any_alpha(decoded);
-  const bool judge_alpha = use.alpha && set.has_alpha;
+std::vector<ImageCandidate> smaller_image_candidates(const AssetImage& image, const codecs::ImageUse& use,
+                                                     const Image8& decoded, const ImageSearchOptions& options,
+                                                     const std::string& name, std::size_t* encoded) {
+  const bool has_alpha = any_alpha(decoded);
+  const bool judge_alpha = use.alpha && has_alpha;
   std::vector<ImageCandidate> all;
   for (double scale :
        image_scales(std::uint32_t(decoded.width), std::uint32_t(decoded.height), options.min_side))
     for (const EncoderChoice& e : encoder_choices(options.encoders)) {
-      if (!codecs::encoder_refusal(use, e.encoder, set.has_alpha).empty()) continue;
+      if (!codecs::encoder_refusal(use, e.encoder, has_alpha).empty()) continue;
       // A palette keeps colours, not vectors or independent data channels.
       if (e.encoder == codecs::ImageEncoder::PngPalette && use.kind() != codecs::ImageKind::Color) continue;
       const std::vector<int> qualities = e.lossy ? options.qualities : std::vector<int>{0};
@@ -102,7 +98,7 @@ ImageCandidateSet image_candidate_set(const AssetImage& image, std::size_t index
     if (c.bytes < image.bytes.size())
       c.psnr = magnified_psnr(decoded, decode_image(c.image.bytes, name + " (candidate)"), judge_alpha);
   });
-  set.encoded = all.size();
+  if (encoded) *encoded = all.size();
   std::vector<ImageCandidate> smaller;
   for (ImageCandidate& c : all)
     if (c.bytes < image.bytes.size()) smaller.push_back(std::move(c));
@@ -110,8 +106,19 @@ ImageCandidateSet image_candidate_set(const AssetImage& image, std::size_t index
   std::sort(smaller.begin(), smaller.end(), [](const ImageCandidate& a, const ImageCandidate& b) {
     return a.bytes != b.bytes ? a.bytes < b.bytes : a.psnr > b.psnr;
   });
+  return smaller;
+}
+
+ImageCandidateSet image_candidate_set(const AssetImage& image, std::size_t index, const codecs::ImageUse& use,
+                                      const Image8& decoded, const ImageSearchOptions& options,
+                                      const std::string& name) {
+  const auto start = std::chrono::steady_clock::now();
+  ImageCandidateSet set;
+  set.image = index;
+  set.use = use;
+  set.has_alpha = any_alpha(decoded);
   double best = -std::numeric_limits<double>::infinity();
-  for (ImageCandidate& c : smaller) {
+  for (ImageCandidate& c : smaller_image_candidates(image, use, decoded, options, name, &set.encoded)) {
     if (!(c.psnr > best)) continue;  // a cheaper candidate already scores at least as well
     best = c.psnr;
     set.line.push_back(std::move(c));
@@ -122,8 +129,7 @@ ImageCandidateSet image_candidate_set(const AssetImage& image, std::size_t index
   keep.image.mime = image.mime;
   keep.image.width = image.width;
   keep.image.height = image.height;
-  // A lossless candidate at full size scores infinity too, and is smaller: the original is then
-  // never needed, but stays last so the line always ends at "as read".
+  // The line always ends at the image as read, which the current combination is known to pass with.
   set.line.push_back(std::move(keep));
   set.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return set;

@@ -40,6 +40,13 @@ struct ImageCandidateSet {
   double seconds = 0;
 };
 
+// Every allowed candidate smaller than the original, cheapest first, each with its PSNR: the whole
+// set the line is reduced from (an exhaustive search judges all of them). `encoded` (optional)
+// receives how many were encoded.
+std::vector<ImageCandidate> smaller_image_candidates(const AssetImage& image, const codecs::ImageUse& use,
+                                                     const Image8& decoded, const ImageSearchOptions& options,
+                                                     const std::string& name, std::size_t* encoded = nullptr);
+
 // `decoded` is asset.images[index] decoded; `name` labels errors ("Duck.glb: image 0").
 ImageCandidateSet image_candidate_set(const AssetImage& image, std::size_t index, const codecs::ImageUse& use,
                                       const Image8& decoded, const ImageSearchOptions& options,

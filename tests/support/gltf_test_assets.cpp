@@ -165,8 +165,8 @@ enum class ImageStorage { kBufferView, kUri, kDataUri };
 
 // The checker texture and a material sampling it; returns the material's baseColorTexture object
 // so callers can add extensions to it.
-json& add_checker_material(Builder& b, ImageStorage storage, const std::string& uri) {
-  const std::string png = checker_png();
+json& add_checker_material(Builder& b, ImageStorage storage, const std::string& uri,
+                           const std::string& png = checker_png()) {
   json image = {{"name", "checker"}, {"mimeType", "image/png"}};
   if (storage == ImageStorage::kBufferView)
     image["bufferView"] = b.view(png.data(), png.size(), 0);
@@ -189,9 +189,10 @@ json& add_checker_material(Builder& b, ImageStorage storage, const std::string& 
 }
 
 // textured_grid's document without its buffer: shared by the .glb, external and data-URI variants.
-void describe_textured_grid(Builder& b, int n, ImageStorage storage, const std::string& image_uri) {
+void describe_textured_grid(Builder& b, int n, ImageStorage storage, const std::string& image_uri,
+                            const std::string& png = checker_png()) {
   if (n < 1 || n > 254) throw std::invalid_argument("textured_grid: n must be in [1, 254]");
-  add_checker_material(b, storage, image_uri);
+  add_checker_material(b, storage, image_uri, png);
   const GridData g = make_grid(n, n, 1.0f / n);
   json primitive = grid_primitive(b, g, true);
   primitive["material"] = 0;
@@ -294,6 +295,12 @@ std::string base64(const std::string& bytes) {
 GltfAsset textured_grid(const fs::path& dir, int n) {
   Builder b;
   describe_textured_grid(b, n, ImageStorage::kBufferView, "");
+  return write_glb(b, dir / "textured_grid.glb");
+}
+
+GltfAsset textured_grid_with_png(const fs::path& dir, int n, const std::string& png) {
+  Builder b;
+  describe_textured_grid(b, n, ImageStorage::kBufferView, "", png);
   return write_glb(b, dir / "textured_grid.glb");
 }
 

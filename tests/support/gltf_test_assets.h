@@ -34,6 +34,8 @@ std::string checker_png();
 // material "checker" whose baseColorTexture is texture 0 -> sampler 0 (linear, repeat) + image 0,
 // the checker_png() in a bufferView with mimeType image/png; one node "grid", one scene.
 GltfAsset textured_grid(const std::filesystem::path& dir, int n);
+// dir/textured_grid.glb: textured_grid(n) with `png` (any PNG) as its image instead of the checker.
+GltfAsset textured_grid_with_png(const std::filesystem::path& dir, int n, const std::string& png);
 // dir/textured_quad.glb: textured_grid with n = 1: a quad of 2 triangles and 4 vertices.
 GltfAsset textured_quad(const std::filesystem::path& dir);
 
