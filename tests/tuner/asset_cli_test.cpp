@@ -84,8 +84,9 @@ TEST(AssetCli, TuneKeepsTexturesNodesAndCamerasAndReportsTheFilesBytes) {
        {jt::test::textured_grid(dir.path() / "g", 24), jt::test::two_mesh_scene(dir.path() / "s"),
         jt::test::texture_transform_material(dir.path() / "t")}) {
     const fs::path out = dir.file(a.path.stem().string() + ".out.glb"), report = dir.file("report.json");
+    // Images kept: this is about the geometry (image_search_test.cpp tunes them).
     const json r = run_json({"tune", a.path.string(), "--out", out.string(), "--report", report.string(),
-                             "--json", "--best-effort", "--quiet"});
+                             "--json", "--best-effort", "--quiet", "--images", "keep"});
     ASSERT_TRUE(fs::exists(out)) << a.path;
     const jt::GltfAsset in = jt::read_gltf_asset(a.path.string()),
                         written = jt::read_gltf_asset(out.string());
@@ -149,8 +150,8 @@ TEST(AssetCli, GltfOutputIsGltfBinAndImagesAndItsSizeIsAllOfThem) {
   const auto a = jt::test::external_gltf(dir.path() / "in");
   fs::create_directories(dir.path() / "out");
   const fs::path out = dir.path() / "out" / "tuned.gltf";
-  const json r =
-      run_json({"tune", a.path.string(), "--out", out.string(), "--json", "--best-effort", "--quiet"});
+  const json r = run_json({"tune", a.path.string(), "--out", out.string(), "--json", "--best-effort",
+                           "--quiet", "--images", "keep"});
   EXPECT_TRUE(fs::exists(dir.path() / "out" / "tuned.bin"));
   EXPECT_TRUE(fs::exists(dir.path() / "out" / "texture.png"));
   EXPECT_EQ(r["asset"]["output_bytes"].get<std::size_t>(), files_bytes(dir.path() / "out"));
