@@ -333,8 +333,8 @@ ImageSearchResult search_images(const CandidateGrid& grid, const AssetSource& so
     o.psnr = c.psnr;
     o.out = {c.image.width, c.image.height, c.image.mime, c.image.bytes.size()};
     o.reason = "the cheapest of " + std::to_string(sets[s].line.size()) + " candidates (" +
-               std::to_string(sets[s].encoded) + " encoded) keeping the whole asset at " + budget + ", " +
-               std::to_string(choice[s]) + " cheaper ones on its line failing";
+               std::to_string(sets[s].encoded) + " encoded) keeping the whole asset at " + budget +
+               ", found by bisection over the " + std::to_string(choice[s]) + " cheaper ones on its line";
   }
   out.note = "geometry: anchor " + std::to_string(out.anchor) + " (JOD " +
              fixed(candidates[*anchor].judgement.jod, 3) + ", images' share of the budget " +
