@@ -18,9 +18,15 @@ std::shared_ptr<const render::MaterialSet> ImageMaterials::with(const std::vecto
       if (it != decoded_.end()) texture = it->second;
     }
     if (!texture) {
-      // The same decoding load_materials applies to the images it reads.
-      texture = std::make_shared<const render::TextureImage>(render::to_rgba(decode_image(
-          *s.bytes, name_ + ": image " + std::to_string(s.image) + " (candidate " + s.key + ")")));
+      // The same decoding load_materials applies to the images it reads, and the same mipmaps for
+      // the same uses (the original's chains say which), so the candidate is minified as it is.
+      render::TextureImage decoded = render::to_rgba(decode_image(
+          *s.bytes, name_ + ": image " + std::to_string(s.image) + " (candidate " + s.key + ")"));
+      if (s.image < base_->images.size()) {
+        if (!base_->images[s.image].srgb_mips.empty()) render::build_mipmaps(decoded, true);
+        if (!base_->images[s.image].linear_mips.empty()) render::build_mipmaps(decoded, false);
+      }
+      texture = std::make_shared<const render::TextureImage>(std::move(decoded));
       std::lock_guard<std::mutex> lock(mutex_);
       decoded_[{s.image, s.key}] = texture;
     }
