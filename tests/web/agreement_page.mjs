@@ -5,6 +5,8 @@
 // the same image as the colours.
 import * as THREE from 'three';
 import { GLTFLoader } from 'three/addons/loaders/GLTFLoader.js';
+import { DRACOLoader } from 'three/addons/loaders/DRACOLoader.js';
+import { MeshoptDecoder } from 'three/addons/libs/meshopt_decoder.module.js';
 
 let renderer = null;
 
@@ -33,7 +35,13 @@ function toBase64(bytes) {
 
 // views: [{width, height, camera: {eye, forward, up, tan_half_x, tan_half_y}}] from `jodtune render --json`.
 window.renderViews = async function renderViews(url, views) {
-  const gltf = await new GLTFLoader().loadAsync(url);
+  // Tuned files are Draco- or meshopt-compressed: the decoders three.js ships, as a viewer sets them up.
+  const loader = new GLTFLoader();
+  const draco = new DRACOLoader();
+  draco.setDecoderPath('/three/examples/jsm/libs/draco/');
+  loader.setDRACOLoader(draco);
+  loader.setMeshoptDecoder(MeshoptDecoder);
+  const gltf = await loader.loadAsync(url);
   const scene = new THREE.Scene();
   scene.add(gltf.scene);
   scene.updateMatrixWorld(true);

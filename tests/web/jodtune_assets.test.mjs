@@ -1,8 +1,10 @@
 // What jodtune writes from glTF assets, checked by the Khronos validator and rendered by three.js
 // against the original from the same camera: the project's own test assets (written by
 // make_test_assets) and, when present, ../shared/assets. A Draco qp 16 copy (jodtune encode) and
-// the tuner's choice (jodtune tune) must validate with 0 errors, stay textured where the original
-// is, and differ from the original on at most 2% of the covered pixels by more than 32/255.
+// the tuner's choice of geometry (jodtune tune --images keep) must validate with 0 errors, stay
+// textured where the original is, and differ from the original on at most 2% of the covered pixels
+// by more than 32/255 (the tuned one: kMaxDifferingTuned). The whole tuned file, images included,
+// is held to the budget itself by tuned_jod.test.mjs.
 import test from 'node:test';
 import assert from 'node:assert/strict';
 import fs from 'node:fs';
@@ -43,7 +45,8 @@ async function writeCopies(input, outDir, extra = []) {
   const tuned = path.join(outDir, 'tuned', `${stem}${ext}`);
   const e = await jodtune(['encode', input, '--qp', '16', '--out', encoded, '--json', ...extra]);
   assert.equal(e.code, 0, `encode ${input}: ${e.stderr}`);
-  const t = await jodtune(['tune', input, '--out', tuned, '--best-effort', '--quiet', '--json', ...extra]);
+  const t = await jodtune(['tune', input, '--out', tuned, '--best-effort', '--quiet', '--json', '--images', 'keep',
+    ...extra]);
   assert.equal(t.code, 0, `tune ${input}: ${t.stderr}`);
   const report = JSON.parse(t.stdout);
   const written = fs.readdirSync(path.join(outDir, 'tuned'), { recursive: true });
