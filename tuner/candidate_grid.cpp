@@ -7,6 +7,9 @@
 #include <cmath>
 #include <sstream>
 #include <stdexcept>
+#include <string>
+
+#include "core/sha256.h"
 
 namespace jt::tuner {
 
@@ -173,6 +176,40 @@ CandidateRecord CandidateGrid::score(const codecs::Encoded& encoded, retarget::C
   return r;
 }
 
+namespace {
+
+template <typename T>
+void append_bytes(std::string& out, const std::vector<T>& values) {
+  const std::uint64_t n = values.size();
+  out.append(reinterpret_cast<const char*>(&n), sizeof n);
+  out.append(reinterpret_cast<const char*>(values.data()), values.size() * sizeof(T));
+}
+
+}  // namespace
+
+std::string geometry_digest(const codecs::Encoded& e) {
+  std::string bytes;
+  if (!e.primitives.empty()) {
+    for (const PrimitiveGeometry& g : e.primitives) {
+      bytes += "primitive";
+      for (const VertexAttribute& a : g.attributes) {
+        bytes += a.semantic;
+        bytes += char('0' + a.components);
+        append_bytes(bytes, a.values);
+      }
+      append_bytes(bytes, g.indices);
+    }
+  } else {
+    const Mesh& m = e.decoded;
+    for (const auto* v : {&m.faces, &m.normal_faces, &m.texcoord_faces}) append_bytes(bytes, *v);
+    append_bytes(bytes, m.positions);
+    append_bytes(bytes, m.normals);
+    append_bytes(bytes, m.texcoords);
+    append_bytes(bytes, m.colors);
+  }
+  return sha256_hex(bytes);
+}
+
 std::optional<RenderedStop> CandidateGrid::next_stop() const {
   if (!rendered_ || !options_.rendered_stop_below) return std::nullopt;
   RenderedStop stop;
@@ -188,15 +225,52 @@ std::vector<double> CandidateGrid::evaluate(const std::vector<GridIndex>& batch)
   // One order for the whole batch, so what each candidate is judged on does not depend on which
   // of the batch's candidates finished first.
   const std::optional<RenderedStop> stop = next_stop();
+  // Candidates of one level that decode to the same geometry (more bits than the data has, a
+  // qp past the grid the asset already sits on) are drawn and measured alike: one is scored, the
+  // others take its judgement with their own bytes.
+  std::vector<std::string> keys(batch.size());
   tbb::parallel_for(std::size_t(0), batch.size(), [&](std::size_t k) {
+    keys[k] = std::to_string(batch[k].level) + ":" + geometry_digest(encoded_[at(batch[k])]);
+  });
+  std::vector<std::size_t> to_score;
+  std::vector<std::size_t> same_as(batch.size(), batch.size());  // batch index scored for it
+  for (std::size_t k = 0; k < batch.size(); ++k) {
+    if (scored_geometry_.count(keys[k])) continue;
+    std::size_t first = k;
+    for (std::size_t j = 0; j < k; ++j)
+      if (keys[j] == keys[k]) {
+        first = j;
+        break;
+      }
+    if (first == k)
+      to_score.push_back(k);
+    else
+      same_as[k] = first;
+  }
+  auto place = [&](std::size_t k, CandidateRecord r) {
     const std::size_t i = at(batch[k]);
-    CandidateRecord r = score(encoded_[i], kind_of(batch[k].level), stop ? &*stop : nullptr);
     r.level = batch[k].level;
     r.ratio = (*levels_)[batch[k].level].ratio;
     r.qp = options_.qps[batch[k].qp_index];
     records_[i] = std::move(r);
     done_[i] = 1;
+  };
+  tbb::parallel_for(std::size_t(0), to_score.size(), [&](std::size_t n) {
+    const std::size_t k = to_score[n];
+    place(k, score(encoded_[at(batch[k])], kind_of(batch[k].level), stop ? &*stop : nullptr));
   });
+  for (std::size_t n : to_score) scored_geometry_[keys[n]] = at(batch[n]);
+  for (std::size_t k = 0; k < batch.size(); ++k) {
+    if (std::find(to_score.begin(), to_score.end(), k) != to_score.end()) continue;
+    const std::size_t from = same_as[k] < batch.size() ? at(batch[same_as[k]]) : scored_geometry_.at(keys[k]);
+    CandidateRecord r = records_[from];
+    const codecs::Encoded& e = encoded_[at(batch[k])];
+    r.glb_bytes = e.glb_bytes;
+    r.drc_bytes = e.drc_bytes;
+    r.bytes = options_.container == Container::Glb ? r.glb_bytes : r.drc_bytes;
+    r.seconds = 0;
+    place(k, std::move(r));
+  }
   scoring_seconds += seconds_since(start);
   // The next batch tries first the views that failed in this one (the last failure first): a view
   // that shows one candidate's damage tends to show its neighbours'.

@@ -2,6 +2,7 @@
 // cheap), scored with the metrics only when the search asks (scores are not).
 #pragma once
 
+#include <map>
 #include <memory>
 #include <optional>
 #include <string>
@@ -48,6 +49,10 @@ struct GridOptions {
   std::shared_ptr<const CalibratedParams> params;
 };
 
+// SHA-256 over everything a candidate draws and is measured by (each primitive's attributes and
+// indices, or the bare mesh's arrays): equal digests, equal judgements.
+std::string geometry_digest(const codecs::Encoded& encoded);
+
 // The whole of `text` as an integer; std::runtime_error naming `what` otherwise.
 int parse_integer(const std::string& text, const std::string& what);
 // Parses "6:16", "6:16:2" or "8,11,14" into ascending, distinct qps in 1..30.
@@ -91,6 +96,7 @@ class CandidateGrid : public CandidateEvaluator {
 
   bool evaluated(const GridIndex& c) const { return done_[at(c)]; }
   const CandidateRecord& record(const GridIndex& c) const { return records_[at(c)]; }
+  const codecs::Encoded& encoded(const GridIndex& c) const { return encoded_[at(c)]; }
   // A full-resolution candidate at any qp, in the grid or not (the baselines), scored on demand.
   // With `rendered`, its rendered JOD too (needs GridOptions::rendered).
   CandidateRecord score_full_resolution(int qp, bool rendered = false);
@@ -132,6 +138,8 @@ class CandidateGrid : public CandidateEvaluator {
   std::unique_ptr<ReferenceScorer> scorer_;
   std::unique_ptr<RenderedScorer> rendered_;
   std::vector<std::size_t> view_order_;  // the views in the order the next batch judges them
+  // Level and decoded geometry (geometry_digest) -> the grid index scored for it.
+  std::map<std::string, std::size_t> scored_geometry_;
 };
 
 }  // namespace jt::tuner

@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <map>
 #include <nlohmann/json.hpp>
 
 #include "codecs/draco_codec.h"
@@ -14,6 +15,7 @@
 #include "lod/simplify.h"
 #include "support/gltf_test_assets.h"
 #include "support/test_support.h"
+#include "tuner/candidate_grid.h"
 #include "tuner/rendered_scorer.h"
 #include "tuner/tune.h"
 
@@ -180,3 +182,36 @@ TEST(Calibrate, WritesParamsThatTuneReads) {
 }
 
 }  // namespace
+
+// Candidates that decode to the same geometry are scored once: a two-triangle square's corners are
+// the ends of the quantization range at every qp, so every qp draws the same picture. The first
+// of them is rendered, the others take its judgement with their own bytes.
+TEST(RenderedTune, CandidatesThatDecodeAlikeAreScoredOnce) {
+  const jt::Mesh square = jt::make_grid_plane(1, 1.0);
+  jt::tuner::TuneOptions o = small_tune();
+  o.grid.ratios = {1};
+  o.grid.qps = {8, 10, 12, 14, 16};
+  o.search.mode = jt::tuner::SearchMode::Exhaustive;
+  const jt::tuner::TuneRun run = jt::tuner::tune(square, o);
+  const jt::tuner::CandidateGrid& grid = *run.grid;
+  std::map<std::string, std::vector<std::size_t>> by_geometry;
+  for (std::size_t q = 0; q < o.grid.qps.size(); ++q) {
+    ASSERT_TRUE(grid.evaluated({0, q}));
+    by_geometry[jt::tuner::geometry_digest(grid.encoded({0, q}))].push_back(q);
+  }
+  ASSERT_LT(by_geometry.size(), o.grid.qps.size()) << "no two qps decoded alike";
+  std::size_t copies = 0;
+  for (const auto& [digest, qps] : by_geometry) {
+    const jt::tuner::CandidateRecord& first = grid.record({0, qps.front()});
+    EXPECT_GT(first.seconds, 0.0);
+    for (std::size_t k = 1; k < qps.size(); ++k) {
+      const jt::tuner::CandidateRecord& r = grid.record({0, qps[k]});
+      EXPECT_EQ(r.judgement.jod, first.judgement.jod);
+      EXPECT_EQ(r.within_budget, first.within_budget);
+      EXPECT_EQ(r.seconds, 0.0);  // not scored again
+      EXPECT_EQ(r.qp, o.grid.qps[qps[k]]);
+      ++copies;
+    }
+  }
+  EXPECT_GT(copies, 0u);
+}
