@@ -190,35 +190,31 @@ struct Builder {
   // Appends bytes as a new buffer view, keeping `phase` (the old offset mod 4) so that accessors
   // inside it stay aligned as they were.
   std::size_t add_view(std::string_view bytes, std::size_t phase, json view) {
+    place_in_buffer(bytes, phase, view);
+    views.push_back(std::move(view));
+    return views.size() - 1;
+  }
+
+  // Appends bytes to the one buffer at an offset congruent to `phase` mod 4 and records where in
+  // `at` (buffer 0, byteOffset, byteLength: a view, or a view's EXT_meshopt_compression object).
+  void place_in_buffer(std::string_view bytes, std::size_t phase, json& at) {
     while (bin_size % 4 != phase % 4) {
       if (!sizes_only) bin.push_back('\0');
       ++bin_size;
     }
-    view["buffer"] = 0;
-    view["byteOffset"] = bin_size;
-    view["byteLength"] = bytes.size();
-    if (view["byteOffset"] == 0) view.erase("byteOffset");
+    at["buffer"] = 0;
+    at["byteOffset"] = bin_size;
+    at["byteLength"] = bytes.size();
+    if (at["byteOffset"] == 0) at.erase("byteOffset");
     if (!sizes_only) bin.append(bytes.data(), bytes.size());
     bin_size += bytes.size();
-    views.push_back(std::move(view));
-    return views.size() - 1;
   }
 
   // Appends a compressed view: its stream to the buffer (4-byte aligned), its decoded bytes'
   // place to the fallback buffer, keeping `phase` there as add_view does. `view` carries the
   // extension object, whose buffer and byteOffset are set here.
   std::size_t add_meshopt_view(std::string_view stream, std::size_t phase, json view) {
-    while (bin_size % 4 != 0) {
-      if (!sizes_only) bin.push_back('\0');
-      ++bin_size;
-    }
-    json& ext = view["extensions"]["EXT_meshopt_compression"];
-    ext["buffer"] = 0;
-    ext["byteOffset"] = bin_size;
-    ext["byteLength"] = stream.size();
-    if (ext["byteOffset"] == 0) ext.erase("byteOffset");
-    if (!sizes_only) bin.append(stream.data(), stream.size());
-    bin_size += stream.size();
+    place_in_buffer(stream, 0, view["extensions"]["EXT_meshopt_compression"]);
     while (fallback_size % 4 != phase % 4) ++fallback_size;
     view["buffer"] = 1;
     view["byteOffset"] = fallback_size;

@@ -592,8 +592,6 @@ GltfAsset unknown_extension_refs(const fs::path& dir) {
   return write_glb(b, dir / "unknown_extension_refs.glb");
 }
 
-namespace {
-
 // A GLB of JSON text and a BIN chunk, as write_glb lays it out.
 std::string glb_of_text(std::string text, std::string bin) {
   while (bin.size() % 4) bin += '\0';
@@ -607,6 +605,8 @@ std::string glb_of_text(std::string text, std::string bin) {
   out += std::string("BIN\0", 4) + bin;
   return out;
 }
+
+namespace {
 
 // The same of `doc`, whose buffers entry becomes the BIN chunk (declaring `declared` bytes, or the
 // chunk's own size).

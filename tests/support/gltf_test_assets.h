@@ -116,6 +116,9 @@ GltfAsset data_uri_gltf(const std::filesystem::path& dir);
 // RFC 4648 base64 with padding, for data URIs.
 std::string base64(const std::string& bytes);
 
+// A GLB of JSON text and a BIN chunk (each padded to 4 bytes), laid out as write_glb lays it out.
+std::string glb_of_text(std::string text, std::string bin);
+
 // dir/<gltf> (a path relative to dir) with textured_grid(4)'s content, its buffer written to
 // dir/<bin> and its image to dir/<png> (paths relative to dir, folders created), referenced by the
 // URIs `bin_uri` and `png_uri` exactly as given: for percent-encoded URIs ("my%20tex.png") and

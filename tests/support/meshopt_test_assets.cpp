@@ -13,6 +13,7 @@
 #include "core/gltf_asset.h"
 #include "core/gltf_document.h"
 #include "core/gltf_writer.h"
+#include "support/gltf_test_assets.h"
 
 namespace jt::test {
 
@@ -20,10 +21,6 @@ namespace fs = std::filesystem;
 using nlohmann::json;
 
 namespace {
-
-void put_le32(std::string& s, std::uint32_t v) {
-  for (int k = 0; k < 4; ++k) s += static_cast<char>((v >> (8 * k)) & 0xff);
-}
 
 void pad4(std::string& s, char c) {
   while (s.size() % 4) s += c;
@@ -43,19 +40,10 @@ GlbParts split_glb_file(const fs::path& path) {
 
 std::string join_glb(const GlbParts& parts) {
   json doc = parts.doc;
-  std::string bin = parts.bin, text;
+  std::string bin = parts.bin;
   pad4(bin, '\0');
   doc["buffers"][0]["byteLength"] = bin.size();
-  text = doc.dump();
-  pad4(text, ' ');
-  std::string out = "glTF";
-  put_le32(out, 2);
-  put_le32(out, static_cast<std::uint32_t>(12 + 8 + text.size() + 8 + bin.size()));
-  put_le32(out, static_cast<std::uint32_t>(text.size()));
-  out += "JSON" + text;
-  put_le32(out, static_cast<std::uint32_t>(bin.size()));
-  out += std::string("BIN\0", 4) + bin;
-  return out;
+  return glb_of_text(doc.dump(), bin);
 }
 
 GltfAsset meshopt_grid(const fs::path& dir) {
