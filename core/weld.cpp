@@ -64,10 +64,15 @@ std::vector<std::uint32_t> weld_within(const std::vector<Vec3>& points, double t
     bool operator<(const Cell& o) const { return x != o.x ? x < o.x : y != o.y ? y < o.y : z < o.z; }
     bool operator==(const Cell& o) const { return x == o.x && y == o.y && z == o.z; }
   };
-  auto cell_of = [&](const Vec3& p) {
-    return Cell{std::int64_t(std::floor(p.x() / tolerance)), std::int64_t(std::floor(p.y() / tolerance)),
-                std::int64_t(std::floor(p.z() / tolerance))};
+  // Saturated to +-2^62 cells (a far point of a hostile file, or a tolerance far below the
+  // coordinates, must not overflow the conversion): points that far out share an end cell, and the
+  // distance check below still decides. NaN coordinates bin in the lowest cell and weld with nothing.
+  auto cell_index = [&](double c) {
+    constexpr double kLimit = 4611686018427387904.0;  // 2^62
+    const double k = std::floor(c / tolerance);
+    return std::int64_t(k > -kLimit ? (k < kLimit ? k : kLimit) : -kLimit);
   };
+  auto cell_of = [&](const Vec3& p) { return Cell{cell_index(p.x()), cell_index(p.y()), cell_index(p.z())}; };
   std::vector<std::uint32_t> order(n);
   std::iota(order.begin(), order.end(), 0u);
   std::vector<Cell> cells(n);
@@ -89,7 +94,7 @@ std::vector<std::uint32_t> weld_within(const std::vector<Vec3>& points, double t
           for (auto it = std::lower_bound(sorted.begin(), sorted.end(), q); it != sorted.end() && *it == q;
                ++it) {
             const std::uint32_t j = order[std::size_t(it - sorted.begin())];
-            if (j <= i || (points[i] - points[j]).squaredNorm() > t2) continue;
+            if (j <= i || !((points[i] - points[j]).squaredNorm() <= t2)) continue;  // NaN: apart
             const std::uint32_t a = find_root(parent, std::uint32_t(i)), b = find_root(parent, j);
             if (a != b) parent[std::max(a, b)] = std::min(a, b);  // the lowest index leads its cluster
           }

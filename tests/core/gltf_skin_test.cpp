@@ -326,3 +326,21 @@ TEST(WeldSeams, BoundaryCopiesMergeAtTheirMeanInteriorNeighboursStayApart) {
 }
 
 }  // namespace
+
+namespace {
+
+// Points far beyond 2^62 tolerances from the origin, and NaN points, are binned without overflow
+// (the cells saturate) and welded only where the distance says so: the two far points 0.5 apart
+// weld at tolerance 1, the NaN point welds with nothing.
+TEST(WeldWithin, FarAndNanPointsAreBinnedSafelyAndWeldOnlyByDistance) {
+  const double nan = std::nan("");
+  const std::vector<jt::Vec3> points = {{1e32, 0, 0}, {1e32, 0.5, 0}, {nan, 0, 0}, {0, 0, 0}, {-1e32, 0, 0}};
+  std::vector<jt::Vec3> unique;
+  const std::vector<std::uint32_t> index = jt::weld_within(points, 1.0, unique);
+  ASSERT_EQ(index.size(), points.size());
+  EXPECT_EQ(index[0], index[1]);
+  EXPECT_EQ(unique.size(), 4u);
+  for (std::size_t i : {std::size_t(0), std::size_t(3), std::size_t(4)}) EXPECT_NE(index[2], index[i]);
+}
+
+}  // namespace
