@@ -106,11 +106,11 @@ class AssetReader {
         // EXT_meshopt_compression's fallback: a buffer with no data that compressed views decode
         // into; decode_meshopt_views sizes it and refuses any other view in it.
         if (!uses_meshopt()) d_.fail(what + " has no uri and there is no GLB BIN chunk for it");
-        placeholder_.push_back(1);
+        dataless_.push_back(1);
         a_.buffers.emplace_back();
         continue;
       }
-      placeholder_.push_back(0);
+      dataless_.push_back(0);
       if (!buffers[b].contains("uri")) {
         bytes = std::string(bin);
       } else {
@@ -124,7 +124,7 @@ class AssetReader {
       bytes.resize(declared);
       a_.buffers.push_back(std::move(bytes));
     }
-    gltf::decode_meshopt_views(a_.doc, a_.buffers, placeholder_, a_.name);
+    gltf::decode_meshopt_views(a_.doc, a_.buffers, dataless_, a_.name);
   }
 
   bool uses_meshopt() const {
@@ -683,7 +683,7 @@ class AssetReader {
   gltf::Document d_;
   UriPolicy uris_;
   std::vector<std::size_t> parent_;
-  std::vector<char> placeholder_;  // per buffer: EXT_meshopt_compression's fallback, no data of its own
+  std::vector<char> dataless_;  // per buffer: EXT_meshopt_compression's fallback, no data of its own
   std::vector<std::pair<std::size_t, std::size_t>> skin_of_mesh_;
 };
 
@@ -698,11 +698,11 @@ GltfAsset read(GltfAsset asset, std::string_view json_text, std::string_view bin
 }  // namespace
 
 bool is_supported_required_extension(const std::string& ext) {
-  static const char* const kExact[] = {
-      "KHR_draco_mesh_compression", "EXT_meshopt_compression", "KHR_mesh_quantization",
-      "KHR_texture_transform",      "KHR_texture_basisu",      "EXT_texture_webp",
-      "EXT_texture_avif",
-      "KHR_lights_punctual",        "EXT_mesh_gpu_instancing", "KHR_materials_variants"};
+  static const char* const kExact[] = {"KHR_draco_mesh_compression", "EXT_meshopt_compression",
+                                       "KHR_mesh_quantization",      "KHR_texture_transform",
+                                       "KHR_texture_basisu",         "EXT_texture_webp",
+                                       "EXT_texture_avif",           "KHR_lights_punctual",
+                                       "EXT_mesh_gpu_instancing",    "KHR_materials_variants"};
   for (const char* k : kExact)
     if (ext == k) return true;
   return starts_with(ext, "KHR_materials_");

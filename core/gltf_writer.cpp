@@ -328,8 +328,14 @@ struct Builder {
     json view_target = plain_view(idx, false);
     views[view_target.get<std::size_t>()]["target"] = 34963;
     accessors[a]["bufferView"] = view_target;
-    prim["attributes"] = attributes;
-    prim["indices"] = a;
+    set_triangle_list(prim, std::move(attributes), a);
+  }
+
+  // The primitive's new attributes and indices as a triangle list, without the Draco stream it
+  // may have been read from.
+  static void set_triangle_list(json& prim, json attributes, std::size_t indices) {
+    prim["attributes"] = std::move(attributes);
+    prim["indices"] = indices;
     prim["mode"] = 4;
     if (prim.contains("extensions")) {
       prim["extensions"].erase("KHR_draco_mesh_compression");
@@ -374,13 +380,7 @@ struct Builder {
     idx.component_type = iv.byte_stride == 2 ? ComponentType::Uint16 : ComponentType::Uint32;
     const std::size_t a = new_accessor(idx, g.indices.size(), false);
     accessors[a]["bufferView"] = view_of(iv, false);
-    prim["attributes"] = attributes;
-    prim["indices"] = a;
-    prim["mode"] = 4;
-    if (prim.contains("extensions")) {
-      prim["extensions"].erase("KHR_draco_mesh_compression");
-      if (prim["extensions"].empty()) prim.erase("extensions");
-    }
+    set_triangle_list(prim, std::move(attributes), a);
   }
 
   void rewrite_primitives() {

@@ -54,16 +54,16 @@ struct Checked {
 
 class ViewReader {
  public:
-  ViewReader(const json& doc, std::vector<std::string>& buffers, const std::vector<char>& placeholder,
+  ViewReader(const json& doc, std::vector<std::string>& buffers, const std::vector<char>& dataless,
              const std::string& name)
-      : doc_(doc), buffers_(buffers), placeholder_(placeholder), name_(name) {}
+      : doc_(doc), buffers_(buffers), dataless_(dataless), name_(name) {}
 
   void run() {
     const json& views = doc_.contains("bufferViews") ? doc_["bufferViews"] : json::array();
     if (!views.is_array()) return;  // the document check names this fault
     std::size_t real_bytes = 0;
     for (std::size_t b = 0; b < buffers_.size(); ++b)
-      if (!placeholder_[b]) real_bytes += buffers_[b].size();
+      if (!dataless_[b]) real_bytes += buffers_[b].size();
     // Every decoded byte must come from a stream byte in the file (kMeshoptMaxExpansion), so a
     // file of n bytes can make the reader hold at most 64 n decoded bytes, however its views
     // share streams.
@@ -76,7 +76,7 @@ class ViewReader {
       if (!is_meshopt_view(views[v])) {
         if (views[v].contains("buffer") && views[v]["buffer"].is_number_unsigned() &&
             views[v]["buffer"].get<std::uint64_t>() < buffers_.size() &&
-            placeholder_[views[v]["buffer"].get<std::size_t>()])
+            dataless_[views[v]["buffer"].get<std::size_t>()])
           fail("bufferView " + std::to_string(v) + " lies in buffer " + views[v]["buffer"].dump() +
                ", which has no data, but is not compressed with " + kExt);
         continue;
@@ -93,7 +93,7 @@ class ViewReader {
         fail("bufferView " + std::to_string(c.view) + ": " + kExt + " reads its stream from buffer " +
              std::to_string(c.source) + ", which compressed views also decode into");
     for (std::size_t b = 0; b < buffers_.size(); ++b) {
-      if (!placeholder_[b]) continue;
+      if (!dataless_[b]) continue;
       const std::uint64_t declared = doc_["buffers"][b]["byteLength"].get<std::uint64_t>();
       if (declared > limit)
         fail("buffer " + std::to_string(b) + " (no data, for " + kExt + ") declares " +
@@ -127,7 +127,7 @@ class ViewReader {
     if (c.source >= buffers_.size())
       fail(what + ": buffer " + std::to_string(c.source) + " is not one of the " +
            std::to_string(buffers_.size()) + " buffers");
-    if (placeholder_[c.source])
+    if (dataless_[c.source])
       fail(what + ": buffer " + std::to_string(c.source) + " has no data to read a stream from");
     const std::uint64_t offset = uint_field(ext, "byteOffset", what, false),
                         length = uint_field(ext, "byteLength", what, true);
@@ -240,7 +240,7 @@ class ViewReader {
 
   const json& doc_;
   std::vector<std::string>& buffers_;
-  const std::vector<char>& placeholder_;
+  const std::vector<char>& dataless_;
   const std::string& name_;
 };
 
@@ -252,8 +252,8 @@ bool is_meshopt_view(const json& view) {
 }
 
 void decode_meshopt_views(const json& doc, std::vector<std::string>& buffers,
-                          const std::vector<char>& placeholder, const std::string& name) {
-  ViewReader(doc, buffers, placeholder, name).run();
+                          const std::vector<char>& dataless, const std::string& name) {
+  ViewReader(doc, buffers, dataless, name).run();
 }
 
 std::string_view meshopt_stream(const json& view, const std::vector<std::string>& buffers) {

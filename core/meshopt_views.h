@@ -49,12 +49,12 @@ namespace gltf {
 bool is_meshopt_view(const nlohmann::json& view);
 
 // Checks every compressed view's extension against the buffers and the specification's rules,
-// sizes each placeholder buffer (`placeholder[b]`: a buffer with no data of its own, only there for
+// sizes each data-less buffer (`dataless[b]`: a buffer with no data of its own, only there for
 // compressed views to decode into), and decodes every compressed view into its place in its buffer,
-// so that accessors read decoded bytes. A placeholder may be no larger than the streams in the file
+// so that accessors read decoded bytes. A data-less buffer may be no larger than the streams in the file
 // can decode to, and only compressed views may lie in one. Throws MeshIoError naming `name`.
 void decode_meshopt_views(const nlohmann::json& doc, std::vector<std::string>& buffers,
-                          const std::vector<char>& placeholder, const std::string& name);
+                          const std::vector<char>& dataless, const std::string& name);
 
 // The compressed bytes of a view that is_meshopt_view (after decode_meshopt_views checked it).
 std::string_view meshopt_stream(const nlohmann::json& view, const std::vector<std::string>& buffers);

@@ -366,6 +366,10 @@ void render_rasterized(const Scene& scene, const Camera& cam, int ss, const View
   auto store = [&](int x, int y, const V3& linear) { store_pixel(img, encode, x, y, linear); };
   // The background pixel, encoded once: most of a view is background.
   const std::uint8_t bg_bytes[3] = {encode(bg.x()), encode(bg.y()), encode(bg.z())};
+  auto store_background = [&](int x, int y) {
+    std::uint8_t* px = img.rgb.data() + 3 * (std::size_t(y) * std::size_t(img.width) + std::size_t(x));
+    px[0] = bg_bytes[0], px[1] = bg_bytes[1], px[2] = bg_bytes[2];
+  };
 
   rasterize_tiles(scene, cam, ss, [&](const SampleTile& tile) {
     std::uint32_t seen[kMaxSamples];
@@ -373,10 +377,7 @@ void render_rasterized(const Scene& scene, const Camera& cam, int ss, const View
     double sum_i[kMaxSamples], sum_j[kMaxSamples];
     if (tile.empty) {
       for (int y = tile.y0; y < tile.y1; ++y)
-        for (int x = tile.x0; x < tile.x1; ++x) {
-          std::uint8_t* px = img.rgb.data() + 3 * (std::size_t(y) * std::size_t(img.width) + std::size_t(x));
-          px[0] = bg_bytes[0], px[1] = bg_bytes[1], px[2] = bg_bytes[2];
-        }
+        for (int x = tile.x0; x < tile.x1; ++x) store_background(x, y);
       return;
     }
     for (int y = tile.y0; y < tile.y1; ++y)
@@ -392,9 +393,7 @@ void render_rasterized(const Scene& scene, const Camera& cam, int ss, const View
         if (uniform) {
           // One surface (or none) under every sample: their centroid is the pixel's centre.
           if (first == Visibility::kNone) {
-            std::uint8_t* px =
-                img.rgb.data() + 3 * (std::size_t(y) * std::size_t(img.width) + std::size_t(x));
-            px[0] = bg_bytes[0], px[1] = bg_bytes[1], px[2] = bg_bytes[2];
+            store_background(x, y);
           } else {
             const Eigen::Vector3d d = ray_direction(cam, x + 0.5, y + 0.5);
             store(x, y, clamp01(shade(scene, lights, eye, d, first, 1.f / 3, 1.f / 3)));

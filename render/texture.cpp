@@ -121,6 +121,11 @@ void build_mipmaps(TextureImage& image, bool srgb) {
   }
 }
 
+void build_mipmaps_like(TextureImage& image, const TextureImage& model) {
+  if (!model.srgb_mips.empty()) build_mipmaps(image, true);
+  if (!model.linear_mips.empty()) build_mipmaps(image, false);
+}
+
 Eigen::Vector4f sample_texture(const TextureImage& image, const TextureRef& ref, const Eigen::Vector2f& uv,
                                const UvFootprint& footprint, bool srgb) {
   const std::vector<MipLevel>& chain = srgb ? image.srgb_mips : image.linear_mips;

@@ -41,6 +41,9 @@ TextureImage to_rgba(const Image8& image);
 // at least 1), each texel the mean of the 2x2 texels above it (the last row or column repeated
 // where a side is odd). Alpha is averaged as stored.
 void build_mipmaps(TextureImage& image, bool srgb);
+// The chains `model` has (the uses load_materials found for it), built for `image`: a replacement
+// image is then minified as the one it replaces.
+void build_mipmaps_like(TextureImage& image, const TextureImage& model);
 
 // One glTF texture as a material uses it: which image, how it wraps, which (transformed) UV set.
 struct TextureRef {

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <set>
 #include <sstream>
 #include <stdexcept>
 #include <string>
@@ -232,21 +233,15 @@ std::vector<double> CandidateGrid::evaluate(const std::vector<GridIndex>& batch)
   tbb::parallel_for(std::size_t(0), batch.size(), [&](std::size_t k) {
     keys[k] = std::to_string(batch[k].level) + ":" + geometry_digest(encoded_[at(batch[k])]);
   });
+  // The first candidate of each new geometry is scored; the rest copy whichever scored it.
   std::vector<std::size_t> to_score;
-  std::vector<std::size_t> same_as(batch.size(), batch.size());  // batch index scored for it
-  for (std::size_t k = 0; k < batch.size(); ++k) {
-    if (scored_geometry_.count(keys[k])) continue;
-    std::size_t first = k;
-    for (std::size_t j = 0; j < k; ++j)
-      if (keys[j] == keys[k]) {
-        first = j;
-        break;
-      }
-    if (first == k)
+  std::vector<char> scored(batch.size(), 0);
+  std::set<std::string> new_keys;
+  for (std::size_t k = 0; k < batch.size(); ++k)
+    if (!scored_geometry_.count(keys[k]) && new_keys.insert(keys[k]).second) {
       to_score.push_back(k);
-    else
-      same_as[k] = first;
-  }
+      scored[k] = 1;
+    }
   auto place = [&](std::size_t k, CandidateRecord r) {
     const std::size_t i = at(batch[k]);
     r.level = batch[k].level;
@@ -261,9 +256,8 @@ std::vector<double> CandidateGrid::evaluate(const std::vector<GridIndex>& batch)
   });
   for (std::size_t n : to_score) scored_geometry_[keys[n]] = at(batch[n]);
   for (std::size_t k = 0; k < batch.size(); ++k) {
-    if (std::find(to_score.begin(), to_score.end(), k) != to_score.end()) continue;
-    const std::size_t from = same_as[k] < batch.size() ? at(batch[same_as[k]]) : scored_geometry_.at(keys[k]);
-    CandidateRecord r = records_[from];
+    if (scored[k]) continue;
+    CandidateRecord r = records_[scored_geometry_.at(keys[k])];
     const codecs::Encoded& e = encoded_[at(batch[k])];
     r.glb_bytes = e.glb_bytes;
     r.drc_bytes = e.drc_bytes;

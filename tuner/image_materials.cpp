@@ -22,10 +22,7 @@ std::shared_ptr<const render::MaterialSet> ImageMaterials::with(const std::vecto
       // the same uses (the original's chains say which), so the candidate is minified as it is.
       render::TextureImage decoded = render::to_rgba(decode_image(
           *s.bytes, name_ + ": image " + std::to_string(s.image) + " (candidate " + s.key + ")"));
-      if (s.image < base_->images.size()) {
-        if (!base_->images[s.image].srgb_mips.empty()) render::build_mipmaps(decoded, true);
-        if (!base_->images[s.image].linear_mips.empty()) render::build_mipmaps(decoded, false);
-      }
+      if (s.image < base_->images.size()) render::build_mipmaps_like(decoded, base_->images[s.image]);
       texture = std::make_shared<const render::TextureImage>(std::move(decoded));
       std::lock_guard<std::mutex> lock(mutex_);
       decoded_[{s.image, s.key}] = texture;
