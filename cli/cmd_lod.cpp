@@ -23,6 +23,7 @@ struct LodArgs {
   std::string criterion = jt::tuner::to_string(jt::tuner::LodTableOptions{}.criterion);
   std::string metric = jt::tuner::to_string(jt::tuner::LodTableOptions{}.metric);
   double threshold = jt::tuner::LodTableOptions{}.threshold;
+  std::string images = "auto";
   bool json = false, quiet = false;
   jt::cli::ViewingCli viewing;
   jt::cli::AppearanceCli appearance;
@@ -66,6 +67,7 @@ LodOutcome build_and_write(const LodArgs& a) {
   o.threshold = a.threshold;
   o.viewing = a.viewing.spec();
   o.distance_model = a.viewing.model();
+  o.size_images = a.images == "auto";
 
   LodTable table = build_lod_table(loaded.mesh, o, input.source({}, o.encode));
   nlohmann::json j = a.out_dir.empty() ? lod_json(table, o) : write_lod_dir(table, o, a.out_dir);
@@ -133,6 +135,11 @@ void add_lod_options(CLI::App& app, LodArgs* a) {
                  "cvvdp: each swap distance is searched for with the level rendered at that distance's "
                  "screen size (ColorVideoVDP, worst view); msdm2, fmpd or msdm2,fmpd: the Geo-metric "
                  "model's inverse")
+      ->capture_default_str();
+  app.add_option("--images", a->images,
+                 "glTF assets: auto (each level from 1 on gets its images resized to the texels read at its "
+                 "swap distance, judged on the render there) or keep (every image as read)")
+      ->check(CLI::IsMember({"auto", "keep"}))
       ->capture_default_str();
   a->rendered.add(app);
   a->appearance.add(app,

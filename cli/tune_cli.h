@@ -245,8 +245,8 @@ struct RenderedCli {
   }
 };
 
-// What tune does to a glTF asset's images (tune, tune-all and the Python module; rd and lod keep
-// them): --images, --image-encoders, --texture-fallback.
+// What tune does to a glTF asset's images (tune, tune-all and the Python module; rd keeps them,
+// lod has its own --images): --images, --image-encoders, --texture-fallback.
 struct ImagesCli {
   std::string mode = to_string(ImageSearchOptions{}.mode);
   std::string encoders = format_image_encoders(ImageSearchOptions{}.encoders);

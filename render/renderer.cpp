@@ -53,6 +53,46 @@ inline V3 hemisphere(const ViewLights& lights, const V3& dir) {
   return V3::Constant(lights.ground + (lights.sky - lights.ground) * w);
 }
 
+// Where the rays through the next pixels, right and down, meet a triangle's plane (as barycentrics):
+// the pixel's footprint, shared by every texture slot of one shading. Not valid for an untextured
+// material or a ray along the plane.
+struct PixelFootprint {
+  bool valid = false;
+  double dx_u = 0, dx_v = 0, dy_u = 0, dy_v = 0;
+};
+
+PixelFootprint pixel_footprint(const ViewLights& lights, const Material& mat, const Eigen::Vector3d& eye,
+                               const Eigen::Vector3d& dir, const Eigen::Vector3d& p0,
+                               const Eigen::Vector3d& e1, const Eigen::Vector3d& e2) {
+  PixelFootprint f;
+  bool textured = false;
+  for (int k = 0; k < kTextureSlots && !textured; ++k) textured = mat.slot(k).valid();
+  if (textured)
+    f.valid = plane_barycentrics(p0, e1, e2, eye, dir + lights.pixel_dx, f.dx_u, f.dx_v) &&
+              plane_barycentrics(p0, e1, e2, eye, dir + lights.pixel_dy, f.dy_u, f.dy_v);
+  return f;
+}
+
+// The footprint on one slot's texture coordinates of triangle `tri` hit at barycentrics (w0, w1, w2).
+UvFootprint uv_footprint(const Scene& s, std::uint32_t tri, int slot, const PixelFootprint& pixel, float w0,
+                         float w1, float w2) {
+  UvFootprint f;
+  if (!pixel.valid) {
+    // Seen edge-on: the footprint is unbounded, which reads the coarsest level.
+    f.dx = Eigen::Vector2f::Constant(std::numeric_limits<float>::infinity());
+    return f;
+  }
+  const auto& t = s.triangles[tri];
+  const auto& uv = s.uv[slot];
+  auto at = [&](double u, double v) {
+    return Eigen::Vector2f(float(1 - u - v) * uv[t[0]] + float(u) * uv[t[1]] + float(v) * uv[t[2]]);
+  };
+  const Eigen::Vector2f here = w0 * uv[t[0]] + w1 * uv[t[1]] + w2 * uv[t[2]];
+  f.dx = at(pixel.dx_u, pixel.dx_v) - here;
+  f.dy = at(pixel.dy_u, pixel.dy_v) - here;
+  return f;
+}
+
 // The surface seen by one ray, shaded. `dir` is the ray direction (not unit), `tri` the hit triangle.
 V3 shade(const Scene& s, const ViewLights& lights, const Eigen::Vector3d& eye, const Eigen::Vector3d& dir,
          std::uint32_t tri, float embree_u, float embree_v) {
@@ -77,30 +117,8 @@ V3 shade(const Scene& s, const ViewLights& lights, const Eigen::Vector3d& eye, c
     const auto& uv = s.uv[slot];
     return Eigen::Vector2f(w0 * uv[t[0]] + w1 * uv[t[1]] + w2 * uv[t[2]]);
   };
-  // The barycentrics of the next pixels' rays on this triangle's plane, once per shading, for the
-  // footprint of every texture slot.
-  double bx_u = 0, bx_v = 0, by_u = 0, by_v = 0;
-  bool has_footprint = false;
-  for (int k = 0; k < kTextureSlots && !has_footprint; ++k) has_footprint = mat.slot(k).valid();
-  if (has_footprint)
-    has_footprint = plane_barycentrics(p0, e1, e2, eye, dir + lights.pixel_dx, bx_u, bx_v) &&
-                    plane_barycentrics(p0, e1, e2, eye, dir + lights.pixel_dy, by_u, by_v);
-  auto footprint = [&](int slot) {
-    UvFootprint f;
-    if (!has_footprint) {
-      // Seen edge-on: the footprint is unbounded, which reads the coarsest level.
-      f.dx = Eigen::Vector2f::Constant(std::numeric_limits<float>::infinity());
-      return f;
-    }
-    const auto& uv = s.uv[slot];
-    auto at = [&](double u, double v) {
-      return Eigen::Vector2f(float(1 - u - v) * uv[t[0]] + float(u) * uv[t[1]] + float(v) * uv[t[2]]);
-    };
-    const Eigen::Vector2f here = uv_at(slot);
-    f.dx = at(bx_u, bx_v) - here;
-    f.dy = at(by_u, by_v) - here;
-    return f;
-  };
+  const PixelFootprint pixel = pixel_footprint(lights, mat, eye, dir, p0, e1, e2);
+  auto footprint = [&](int slot) { return uv_footprint(s, tri, slot, pixel, w0, w1, w2); };
   const auto& images = s.materials->images;
   if (mat.normal.valid() && !s.triangle_flat[tri]) {
     const Eigen::Vector4f t4 = w0 * s.tangents[t[0]] + w1 * s.tangents[t[1]] + w2 * s.tangents[t[2]];
@@ -506,6 +524,76 @@ std::vector<std::int32_t> material_ids(const Scene& scene, const Camera& cam) {
     ids[std::size_t(y) * std::size_t(cam.width) + std::size_t(x)] = id;
   });
   return ids;
+}
+
+void TexelReads::add(const TexelReads& other) {
+  finest = std::min(finest, other.finest);
+  pixels += other.pixels;
+  unfiltered += other.unfiltered;
+  for (int b = 0; b < kBins; ++b) log2_rho[std::size_t(b)] += other.log2_rho[std::size_t(b)];
+}
+
+double TexelReads::quantile(double q) const {
+  const std::uint64_t mipmapped = pixels - unfiltered;
+  if (mipmapped == 0) return std::numeric_limits<double>::infinity();
+  const double target = std::clamp(q, 0.0, 1.0) * double(mipmapped);
+  std::uint64_t below = 0;
+  for (int b = 0; b < kBins; ++b) {
+    if (double(below + log2_rho[std::size_t(b)]) > target || b == kBins - 1)
+      return std::max(finest, std::exp2(double(kMinLog2) + double(b) / kBinsPerOctave));
+    below += log2_rho[std::size_t(b)];
+  }
+  return std::numeric_limits<double>::infinity();
+}
+
+std::vector<TexelReads> texel_reads(const Scene& scene, const Camera& cam) {
+  check_arguments(scene, cam, 1);
+  const Accelerator& accel = ray_accelerator(scene);
+  const std::size_t images = scene.materials->images.size();
+  ViewLights lights;
+  lights.pixel_dx = (2.0 * cam.tan_half_x / cam.width) * cam.right;
+  lights.pixel_dy = (-2.0 * cam.tan_half_y / cam.height) * cam.up;
+  const Eigen::Vector3d eye = cam.eye.cast<float>().cast<double>();
+  tbb::enumerable_thread_specific<std::vector<TexelReads>> reads(
+      [images] { return std::vector<TexelReads>(images); });
+  trace_image(scene, cam, 1, [&](int, int, const RTCRayHit* rays, const BlendLayers*) {
+    const RTCRayHit& r = rays[0];
+    if (r.hit.geomID == RTC_INVALID_GEOMETRY_ID) return;
+    const std::uint32_t tri = accel.triangle(r.hit.geomID, r.hit.primID);
+    const Material& mat = scene.materials->materials[scene.triangle_material[tri]];
+    const auto& t = scene.triangles[tri];
+    const Eigen::Vector3d p0 = scene.positions[t[0]].cast<double>(),
+                          p1 = scene.positions[t[1]].cast<double>(),
+                          p2 = scene.positions[t[2]].cast<double>();
+    const Eigen::Vector3d dir(r.ray.dir_x, r.ray.dir_y, r.ray.dir_z);
+    const ExactHit hit = exact_hit(p0, p1, p2, eye, dir, r.hit.u, r.hit.v);
+    const float w1 = float(hit.u), w2 = float(hit.v), w0 = 1.f - w1 - w2;
+    const PixelFootprint pixel = pixel_footprint(lights, mat, eye, dir, p0, p1 - p0, p2 - p0);
+    std::vector<TexelReads>& mine = reads.local();
+    for (int k = 0; k < kTextureSlots; ++k) {
+      const TextureRef& ref = mat.slot(k);
+      if (!ref.valid()) continue;
+      TexelReads& read = mine[std::size_t(ref.image)];
+      if (!ref.mipmaps) {
+        ++read.pixels;
+        ++read.unfiltered;
+        read.finest = 0.0;
+        continue;
+      }
+      const double rho = std::sqrt(double(footprint_texels_squared(
+          scene.materials->images[std::size_t(ref.image)], uv_footprint(scene, tri, k, pixel, w0, w1, w2))));
+      if (std::isnan(rho)) continue;
+      ++read.pixels;
+      read.finest = std::min(read.finest, rho);
+      const double bin =
+          std::floor((std::log2(std::max(rho, 1e-300)) - TexelReads::kMinLog2) * TexelReads::kBinsPerOctave);
+      ++read.log2_rho[std::size_t(std::clamp(bin, 0.0, double(TexelReads::kBins - 1)))];
+    }
+  });
+  std::vector<TexelReads> out(images);
+  for (const std::vector<TexelReads>& mine : reads)
+    for (std::size_t i = 0; i < images; ++i) out[i].add(mine[i]);
+  return out;
 }
 
 void write_png(const std::string& path, const RgbImage& image) {

@@ -89,7 +89,9 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <array>
 #include <cstdint>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -134,6 +136,29 @@ RgbImage render(const Scene& scene, const Camera& camera, const RenderSettings& 
 // index into scene.materials->materials, row-major from the top; -1 where the ray meets nothing.
 // For tests that compare colours per material with another renderer.
 std::vector<std::int32_t> material_ids(const Scene& scene, const Camera& camera);
+
+// How finely one image is read in a view (or several views, added up), for sizing images to a
+// viewing distance: over the rays through pixel centres whose surface samples the image, rho
+// (level-0 texels per pixel, the longer side of the pixel's footprint, from which render/texture.h
+// sets the mipmap level) as its smallest value and a histogram of log2(rho). A pixel read at
+// rho >= 2^k never reads above mipmap level k. Pixels that read the image through a sampler
+// without mipmaps (level 0 whatever the footprint) are counted apart.
+struct TexelReads {
+  static constexpr int kBinsPerOctave = 8;
+  static constexpr int kMinLog2 = -16, kMaxLog2 = 16;  // rho outside is counted in the end bins
+  static constexpr int kBins = (kMaxLog2 - kMinLog2) * kBinsPerOctave;
+  double finest = std::numeric_limits<double>::infinity();  // +infinity: no pixel reads it
+  std::uint64_t pixels = 0;                                 // every pixel that reads it
+  std::uint64_t unfiltered = 0;                             // of which through a sampler without mipmaps
+  std::array<std::uint64_t, kBins> log2_rho{};              // the mipmapped reads
+  void add(const TexelReads& other);
+  // The rho below which a fraction q (0..1) of the mipmapped reads lie: the lower edge of the
+  // histogram bin (1/8 octave) where that fraction is reached, or `finest` when that is larger;
+  // +infinity when no read is mipmapped.
+  double quantile(double q) const;
+};
+// One per image of scene.materials->images.
+std::vector<TexelReads> texel_reads(const Scene& scene, const Camera& camera);
 
 // Writes the image as an 8-bit RGB PNG (core/image_codec). Throws MeshIoError naming the path.
 void write_png(const std::string& path, const RgbImage& image);

@@ -126,6 +126,12 @@ void build_mipmaps_like(TextureImage& image, const TextureImage& model) {
   if (!model.linear_mips.empty()) build_mipmaps(image, false);
 }
 
+float footprint_texels_squared(const TextureImage& image, const UvFootprint& footprint) {
+  const float w = float(image.width), h = float(image.height);
+  return std::max(footprint.dx.x() * footprint.dx.x() * w * w + footprint.dx.y() * footprint.dx.y() * h * h,
+                  footprint.dy.x() * footprint.dy.x() * w * w + footprint.dy.y() * footprint.dy.y() * h * h);
+}
+
 Eigen::Vector4f sample_texture(const TextureImage& image, const TextureRef& ref, const Eigen::Vector2f& uv,
                                const UvFootprint& footprint, bool srgb) {
   const std::vector<MipLevel>& chain = srgb ? image.srgb_mips : image.linear_mips;
@@ -134,10 +140,7 @@ Eigen::Vector4f sample_texture(const TextureImage& image, const TextureRef& ref,
                     srgb);
   };
   if (!ref.mipmaps || chain.empty()) return level0();
-  const float w = float(image.width), h = float(image.height);
-  const float rho2 =
-      std::max(footprint.dx.x() * footprint.dx.x() * w * w + footprint.dx.y() * footprint.dx.y() * h * h,
-               footprint.dy.x() * footprint.dy.x() * w * w + footprint.dy.y() * footprint.dy.y() * h * h);
+  const float rho2 = footprint_texels_squared(image, footprint);
   const float last = float(chain.size());
   // A footprint that is not finite (a ray grazing the plane) reads the coarsest level.
   const float lambda = std::isfinite(rho2) ? std::min(0.5f * std::log2(std::max(rho2, 1e-30f)), last) : last;

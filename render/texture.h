@@ -80,6 +80,10 @@ struct UvFootprint {
   Eigen::Vector2f dx = Eigen::Vector2f::Zero(), dy = Eigen::Vector2f::Zero();
 };
 
+// rho^2: the square of the longer of the footprint's two sides measured in level-0 texels of `image`
+// (infinite or NaN for a footprint that is).
+float footprint_texels_squared(const TextureImage& image, const UvFootprint& footprint);
+
 // The texture as a GPU samples it for a pixel with this footprint: the level of detail is
 // lambda = log2(rho), rho the longer of the footprint's two sides measured in level-0 texels
 // (isotropic: three.js leaves a texture's anisotropy at 1); lambda <= 0 (magnified) or a sampler

@@ -188,13 +188,22 @@ std::size_t AssetSource::glb_bytes(std::size_t level, const codecs::EncodeOption
 }
 
 std::size_t AssetSource::write_uncompressed(std::size_t level, const std::string& path) const {
+  return write_uncompressed(level, path, ImageReplacements{});
+}
+
+std::size_t AssetSource::write_uncompressed(std::size_t level, const std::string& path,
+                                            const ImageReplacements& images) const {
   std::vector<DracoReplacement> replacements(asset_->primitives.size());
-  return write_asset(*asset_, uncompressed_slots(level, replacements), path);
+  return write_asset(*asset_, uncompressed_slots(level, replacements), path, images);
 }
 
 std::size_t AssetSource::uncompressed_level_bytes(std::size_t level) const {
+  return uncompressed_level_bytes(level, ImageReplacements{});
+}
+
+std::size_t AssetSource::uncompressed_level_bytes(std::size_t level, const ImageReplacements& images) const {
   std::vector<DracoReplacement> replacements(asset_->primitives.size());
-  return serialized_size(*asset_, uncompressed_slots(level, replacements), AssetFormat::Glb, "level");
+  return serialized_size(*asset_, uncompressed_slots(level, replacements), AssetFormat::Glb, "level", images);
 }
 
 AssetReplacements AssetSource::uncompressed_slots(std::size_t level,

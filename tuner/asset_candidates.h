@@ -88,6 +88,10 @@ class AssetSource : public CandidateSource {
   // `simplify`; returns the bytes written.
   std::size_t write_uncompressed(std::size_t level, const std::string& path) const override;
   std::size_t uncompressed_level_bytes(std::size_t level) const override;
+  // The same with some images replaced (a level of detail's, tuner/lod_images.h).
+  std::size_t write_uncompressed(std::size_t level, const std::string& path,
+                                 const ImageReplacements& images) const;
+  std::size_t uncompressed_level_bytes(std::size_t level, const ImageReplacements& images) const;
   std::vector<PrimitiveGeometry> level_primitives(std::size_t level) const override;
   // Each tuned primitive alone, in world space over all its instances: the input's and the
   // candidate's (empty meshes for primitives that are not tuned).

@@ -14,6 +14,25 @@ double saved_percent(std::size_t before, std::size_t after) {
 }
 }  // namespace
 
+nlohmann::json image_outcome_json(const ImageOutcome& i) {
+  auto side = [](const ImageSide& s) {
+    return nlohmann::json{
+        {"width", s.width}, {"height", s.height}, {"mime_type", s.mime}, {"bytes", s.bytes}};
+  };
+  return {{"image", i.image},
+          {"uses", i.uses},
+          {"in", side(i.in)},
+          {"out", side(i.out)},
+          {"kept", i.kept},
+          {"encoder", i.kept ? nlohmann::json(nullptr) : nlohmann::json(i.encoder)},
+          {"quality", i.quality ? nlohmann::json(i.quality) : nlohmann::json(nullptr)},
+          {"scale", i.scale},
+          {"psnr_db", i.psnr && std::isfinite(*i.psnr) ? nlohmann::json(*i.psnr) : nlohmann::json(nullptr)},
+          {"candidates", i.candidates},
+          {"judged", i.judged},
+          {"reason", i.reason}};
+}
+
 nlohmann::json asset_json(const AssetOutcome& o) {
   nlohmann::json prims = nlohmann::json::array();
   for (const PrimitiveOutcome& p : o.primitives) {
@@ -47,25 +66,7 @@ nlohmann::json asset_json(const AssetOutcome& o) {
                      {"fmpd", p.fmpd ? nlohmann::json(*p.fmpd) : nlohmann::json(nullptr)}});
   }
   nlohmann::json images = nlohmann::json::array();
-  for (const ImageOutcome& i : o.images) {
-    auto side = [](const ImageSide& s) {
-      return nlohmann::json{
-          {"width", s.width}, {"height", s.height}, {"mime_type", s.mime}, {"bytes", s.bytes}};
-    };
-    images.push_back(
-        {{"image", i.image},
-         {"uses", i.uses},
-         {"in", side(i.in)},
-         {"out", side(i.out)},
-         {"kept", i.kept},
-         {"encoder", i.kept ? nlohmann::json(nullptr) : nlohmann::json(i.encoder)},
-         {"quality", i.quality ? nlohmann::json(i.quality) : nlohmann::json(nullptr)},
-         {"scale", i.scale},
-         {"psnr_db", i.psnr && std::isfinite(*i.psnr) ? nlohmann::json(*i.psnr) : nlohmann::json(nullptr)},
-         {"candidates", i.candidates},
-         {"judged", i.judged},
-         {"reason", i.reason}});
-  }
+  for (const ImageOutcome& i : o.images) images.push_back(image_outcome_json(i));
   nlohmann::json search = nullptr;
   if (o.images_judged)
     search = {

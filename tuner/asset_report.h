@@ -13,6 +13,9 @@ namespace jt::tuner {
 //  primitives:[{mesh, primitive, name, tuned, reason, reference, faces_in, faces_out, vertices_in,
 //  vertices_out, qp, qn, qt, qc, bytes_in, bytes_out}]}
 nlohmann::json asset_json(const AssetOutcome& outcome);
+// One entry of asset.images[]: {image, uses, in, out, kept, encoder, quality, scale, psnr_db,
+// candidates, judged, reason}.
+nlohmann::json image_outcome_json(const ImageOutcome& image);
 // Lines for the printed summary: whole-file bytes before and after, geometry alone, and every
 // primitive left as it was with its reason.
 std::string asset_summary(const AssetOutcome& outcome);

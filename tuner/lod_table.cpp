@@ -12,6 +12,7 @@
 
 #include "core/file_bytes.h"
 #include "core/mesh_io.h"
+#include "tuner/asset_candidates.h"
 #include "tuner/search.h"
 
 namespace jt::tuner {
@@ -169,6 +170,37 @@ std::vector<LodRow> table_rows(const LodTableOptions& o, const LodTable& table, 
   return rows;
 }
 
+// Each level from 1 on with images sized for its swap distance (tuner/lod_images.h), its bytes and
+// JOD at the swap then the file's with them.
+void size_images(const LodTableOptions& o, LodTable& table, const PlacedLevels& p) {
+  const auto* source = dynamic_cast<const AssetSource*>(table.source.get());
+  if (!source || source->asset().images.empty()) return;
+  const std::shared_ptr<const GltfAsset> asset = source->gltf_asset();
+  std::unique_ptr<RenderedScorer> base;
+  for (std::size_t i = 1; i < table.levels.size(); ++i) {
+    LodRow& row = table.levels[i];
+    if (!(row.swap_distance > 0.0)) continue;
+    if (!base) {
+      RenderedOptions at = rendered_at(o.rendered, o.viewing, table.me);
+      at.viewing.distance = row.swap_distance;  // the reference is drawn where it is first needed
+      base = std::make_unique<RenderedScorer>(asset, at);
+    }
+    std::shared_ptr<const render::Scene> against;
+    if (o.criterion == SwapCriterion::Step)
+      against = std::make_shared<const render::Scene>(base->candidate_scene(p.shipped[i - 1].shipped));
+    LevelImages images = size_level_images(*asset, *base, p.shipped[i].shipped, row.swap_distance, against,
+                                           row.budget, row.jod_at_swap.value_or(-row.budget));
+    if (images.any_replaced()) {
+      codecs::EncodeOptions e = o.encode;
+      e.qp = row.qp;
+      row.bytes = row.qp > 0 ? source->glb_bytes(row.source_level, e, images.slots())
+                             : source->uncompressed_level_bytes(row.source_level, images.slots());
+      row.jod_at_swap = images.rendered_jod;
+    }
+    row.images = std::move(images);
+  }
+}
+
 }  // namespace
 
 LodTable build_lod_table(const Mesh& mesh, const LodTableOptions& o,
@@ -187,6 +219,7 @@ LodTable build_lod_table(const Mesh& mesh, const LodTableOptions& o,
   PlacedLevels placed = o.qp_auto ? place_auto_qp(o, *table.source, levels, *judge)
                                   : place_fixed_qp(o, *table.source, levels, *judge);
   table.levels = table_rows(o, table, placed, levels, *judge);
+  if (o.size_images) size_images(o, table, placed);
   table.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return table;
 }
@@ -198,28 +231,31 @@ nlohmann::json lod_json(const LodTable& table, const LodTableOptions& o) {
   auto num = [](double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr); };
   nlohmann::json levels = nlohmann::json::array();
   for (const LodRow& r : table.levels) {
-    levels.push_back({{"level", r.level},
-                      {"ratio", r.ratio},
-                      {"faces", r.faces},
-                      {"vertices", r.vertices},
-                      {"bytes", r.bytes},
-                      {"file", r.file.empty() ? nlohmann::json(nullptr) : nlohmann::json(r.file)},
-                      {"swap_distance", r.swap_distance},
-                      {"screen_fraction", opt(r.screen_fraction)},
-                      {"unity_transition_height", r.unity_transition_height},
-                      {"unreal_screen_size", r.unreal_screen_size},
-                      {"jod_at_swap", opt(r.jod_at_swap)},
-                      {"qp", r.qp ? nlohmann::json(r.qp) : nlohmann::json(nullptr)},
-                      {"budget", r.budget},
-                      {"msdm2", num(r.metrics.msdm2)},
-                      {"fmpd", num(r.metrics.fmpd)},
-                      {"appearance", num(r.metrics.appearance)},
-                      {"within_appearance_threshold",
-                       o.appearance_threshold
-                           ? nlohmann::json(appearance_within(r.metrics.appearance, o.appearance_threshold))
-                           : nlohmann::json(nullptr)},
-                      {"decided_by", r.decided_by},
-                      {"budget_reached", r.budget_reached}});
+    levels.push_back(
+        {{"level", r.level},
+         {"ratio", r.ratio},
+         {"faces", r.faces},
+         {"vertices", r.vertices},
+         {"bytes", r.bytes},
+         {"file", r.file.empty() ? nlohmann::json(nullptr) : nlohmann::json(r.file)},
+         {"swap_distance", r.swap_distance},
+         {"screen_fraction", opt(r.screen_fraction)},
+         {"unity_transition_height", r.unity_transition_height},
+         {"unreal_screen_size", r.unreal_screen_size},
+         {"jod_at_swap", opt(r.jod_at_swap)},
+         {"qp", r.qp ? nlohmann::json(r.qp) : nlohmann::json(nullptr)},
+         {"budget", r.budget},
+         {"msdm2", num(r.metrics.msdm2)},
+         {"fmpd", num(r.metrics.fmpd)},
+         {"appearance", num(r.metrics.appearance)},
+         {"within_appearance_threshold",
+          o.appearance_threshold
+              ? nlohmann::json(appearance_within(r.metrics.appearance, o.appearance_threshold))
+              : nlohmann::json(nullptr)},
+         {"decided_by", r.decided_by},
+         {"budget_reached", r.budget_reached},
+         {"images", r.images ? level_images_json(*r.images) : nlohmann::json(nullptr)},
+         {"images_judged", r.images ? nlohmann::json(r.images->judged) : nlohmann::json(nullptr)}});
   }
   nlohmann::json viewing = o.viewing.to_json(table.me);
   viewing["bounding_radius"] = table.bounding_radius;
@@ -250,10 +286,17 @@ nlohmann::json write_lod_dir(LodTable& table, const LodTableOptions& o, const st
   for (LodRow& r : table.levels) {
     r.file = "level_" + std::to_string(r.level) + ".glb";
     const std::string path = (std::filesystem::path(dir) / r.file).string();
+    const auto* assets = dynamic_cast<const AssetSource*>(table.source.get());
+    const ImageReplacements images = r.images ? r.images->slots() : ImageReplacements{};
     if (r.qp > 0) {
       codecs::EncodeOptions e = o.encode;
       e.qp = r.qp;
-      table.source->write(r.source_level, e, path);
+      if (assets)
+        assets->write(r.source_level, e, path, images);
+      else
+        table.source->write(r.source_level, e, path);
+    } else if (assets) {
+      assets->write_uncompressed(r.source_level, path, images);
     } else {
       table.source->write_uncompressed(r.source_level, path);
     }

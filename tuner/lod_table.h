@@ -12,6 +12,7 @@
 #include "lod/simplify.h"
 #include "tuner/candidate_source.h"
 #include "tuner/defaults.h"
+#include "tuner/lod_images.h"
 #include "tuner/lod_judges.h"
 #include "tuner/rendered_scorer.h"
 #include "tuner/scorer.h"
@@ -50,6 +51,9 @@ struct LodTableOptions {
   retarget::DistanceModel distance_model = retarget::DistanceModel::Fitted;
   codecs::EncodeOptions encode;
   lod::SimplifyOptions simplify;
+  // glTF assets: each level from 1 on gets its images sized for its swap distance
+  // (tuner/lod_images.h); false keeps every image as read.
+  bool size_images = true;
 };
 
 struct LodRow {
@@ -70,6 +74,9 @@ struct LodRow {
   std::string file;              // set when written
   Mesh mesh;                     // the level as shipped (decoded when encoded): what the metrics saw
   std::size_t source_level = 0;  // the source's level this row ships
+  // The level's images (glTF assets with images, levels from 1 on, when sized): bytes and
+  // jod_at_swap above are then the file's with them.
+  std::optional<LevelImages> images;
 };
 
 struct LodTable {

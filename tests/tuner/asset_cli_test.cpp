@@ -168,7 +168,9 @@ TEST(AssetCli, EncodeSimplifyAndLodWriteAssets) {
   const jt::GltfAsset s = jt::read_gltf_asset(dir.file("s.glb").string());
   expect_kept(in, s, "simplify");
   EXPECT_LT(s.primitives[0].geometry.num_triangles(), in.primitives[0].geometry.num_triangles());
-  const json lod = run_json({"lod", a.path.string(), "--out-dir", (dir.path() / "lod").string(), "--json"});
+  // Images kept: lod_images_test.cpp sizes them for each level's distance.
+  const json lod = run_json(
+      {"lod", a.path.string(), "--out-dir", (dir.path() / "lod").string(), "--json", "--images", "keep"});
   for (const json& level : lod["levels"])
     expect_kept(in, jt::read_gltf_asset((dir.path() / "lod" / level["file"].get<std::string>()).string()),
                 "lod");
