@@ -123,8 +123,10 @@ nlohmann::json models_json(const std::vector<HtmlModel>& models) {
   return out;
 }
 
+// `images`: the images the written file has instead of the input's (the page shows what ships).
 std::vector<std::uint8_t> asset_glb(const GltfAsset& asset,
-                                    const std::vector<const PrimitiveGeometry*>& geometry) {
+                                    const std::vector<const PrimitiveGeometry*>& geometry,
+                                    const ImageReplacements& images = {}) {
   std::vector<DracoReplacement> storage(asset.primitives.size());
   AssetReplacements slots(asset.primitives.size(), nullptr);
   for (std::size_t i = 0; i < slots.size(); ++i) {
@@ -132,18 +134,19 @@ std::vector<std::uint8_t> asset_glb(const GltfAsset& asset,
     storage[i].decoded = geometry[i];
     slots[i] = &storage[i];
   }
-  const AssetFiles files = serialize_asset(asset, slots, AssetFormat::Glb, "preview");
+  const AssetFiles files = serialize_asset(asset, slots, AssetFormat::Glb, "preview", images);
   const std::string& bytes = files.files.front().second;
   return std::vector<std::uint8_t>(bytes.begin(), bytes.end());
 }
 
-std::vector<std::uint8_t> decoded_glb(const CandidateSource& source, const codecs::Encoded& encoded) {
+std::vector<std::uint8_t> decoded_glb(const CandidateSource& source, const codecs::Encoded& encoded,
+                                      const ImageReplacements& images = {}) {
   const std::shared_ptr<const GltfAsset> asset = source.gltf_asset();
   if (!asset || encoded.primitives.size() != asset->primitives.size())
     return uncompressed_glb_bytes(encoded.decoded);
   std::vector<const PrimitiveGeometry*> geometry;
   for (const PrimitiveGeometry& g : encoded.primitives) geometry.push_back(&g);
-  return asset_glb(*asset, geometry);
+  return asset_glb(*asset, geometry, images);
 }
 
 std::vector<std::uint8_t> input_glb(const CandidateSource& source, const Mesh& mesh) {
@@ -201,7 +204,7 @@ std::string tune_html(const TuneInput& input, const std::string& input_path, con
     std::snprintf(label, sizeof label, "chosen: ratio %g, qp %d, %zu B, JOD %.3f", c.ratio, c.qp, c.bytes,
                   c.judgement.jod);
     const codecs::Encoded encoded = source.encode(r.candidate_index[*r.chosen].level, chosen);
-    HtmlModel model{label, decoded_glb(source, encoded)};
+    HtmlModel model{label, decoded_glb(source, encoded, r.images ? r.images->slots() : ImageReplacements{})};
     // FMPD's local map on the decoded candidate, for the page's heat-map toggle.
     const metric::FmpdResult f = metric::fmpd(input.loaded.mesh, encoded.decoded, true);
     if (f.test_map.size() == encoded.decoded.num_vertices()) {
@@ -244,14 +247,16 @@ std::string lod_html(const LodTable& table, const nlohmann::json& json) {
     std::snprintf(label, sizeof label, "ratio %g, %zu faces, qp %s", row.ratio, row.faces,
                   row.qp ? std::to_string(row.qp).c_str() : "none");
     std::vector<std::uint8_t> glb;
-    if (table.source && table.source->gltf_asset()) {
+    const auto* assets = dynamic_cast<const AssetSource*>(table.source.get());
+    if (assets) {
+      const ImageReplacements images = row.images ? row.images->slots() : ImageReplacements{};
       codecs::EncodeOptions o;
       o.qp = row.qp;
       if (row.qp) {
-        glb = decoded_glb(*table.source, table.source->encode(row.source_level, o));
+        glb = decoded_glb(*table.source, table.source->encode(row.source_level, o), images);
       } else {
         const TempPath tmp("level.glb");
-        table.source->write_uncompressed(row.source_level, tmp.path());
+        assets->write_uncompressed(row.source_level, tmp.path(), images);
         const std::string bytes = read_file_bytes(tmp.path());
         glb.assign(bytes.begin(), bytes.end());
       }

@@ -1,6 +1,7 @@
 // `--html FILE` of tune, lod and rd: one self-contained page (three.js, the data and the meshes
 // inlined) that opens from file:// and makes no network request. Meshes are embedded as GLB with
-// their geometry decoded and uncompressed, so no Draco decoder has to ship with the page.
+// their geometry decoded and uncompressed, so no Draco decoder has to ship with the page, and with
+// the images the written file has (tune's image search, lod's images per level).
 #pragma once
 
 #include <nlohmann/json.hpp>
