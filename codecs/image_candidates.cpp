@@ -251,14 +251,11 @@ std::string encoder_refusal(const ImageUse& use, ImageEncoder encoder, bool imag
   return "";
 }
 
-EncodedImage encode_image_candidate(const Image8& decoded, const ImageUse& use, double scale,
-                                    ImageEncoder encoder, int quality, const std::string& name) {
+ResampledImage resample_image_candidate(const Image8& decoded, const ImageUse& use, double scale,
+                                        const std::string& name) {
   if (!(scale > 0.0 && scale <= 1.0))
     throw std::invalid_argument("encode_image_candidate: scale must be in (0, 1], not " +
                                 std::to_string(scale));
-  const std::string refusal = encoder_refusal(use, encoder, has_alpha(decoded));
-  if (!refusal.empty())
-    throw std::invalid_argument(name + ": " + encoder_name(encoder) + " refused: " + refusal);
   if (decoded.width <= 0 || decoded.height <= 0 || decoded.channels < 1 || decoded.channels > 4 ||
       decoded.pixels.size() !=
           std::size_t(decoded.width) * std::size_t(decoded.height) * std::size_t(decoded.channels))
@@ -266,15 +263,54 @@ EncodedImage encode_image_candidate(const Image8& decoded, const ImageUse& use, 
   start_vips();
   const int w = std::max(1, int(std::lround(decoded.width * scale)));
   const int h = std::max(1, int(std::lround(decoded.height * scale)));
+  ResampledImage out;
+  out.use = use;
+  out.source_alpha = has_alpha(decoded);
+  out.kind = kind_for(decoded, use);
   try {
     const Resized r = resample(decoded, use, w, h);
-    return save(r.image, kind_for(decoded, use), encoder, quality);
+    out.pixels.width = r.image.width();
+    out.pixels.height = r.image.height();
+    out.pixels.channels = r.image.bands();
+    std::size_t size = 0;
+    void* memory = r.image.write_to_memory(&size);
+    out.pixels.pixels.assign(static_cast<const std::uint8_t*>(memory),
+                             static_cast<const std::uint8_t*>(memory) + size);
+    g_free(memory);
+  } catch (const vips::VError& e) {
+    vips_error_clear();
+    throw MeshIoError(name + ": libvips: " + first_line(e.what()));
+  }
+  return out;
+}
+
+EncodedImage encode_resampled(const ResampledImage& resampled, ImageEncoder encoder, int quality,
+                              const std::string& name) {
+  const std::string refusal = encoder_refusal(resampled.use, encoder, resampled.source_alpha);
+  if (!refusal.empty())
+    throw std::invalid_argument(name + ": " + encoder_name(encoder) + " refused: " + refusal);
+  start_vips();
+  const Image8& p = resampled.pixels;
+  try {
+    VImage image = VImage::new_from_memory(const_cast<std::uint8_t*>(p.pixels.data()), p.pixels.size(),
+                                           p.width, p.height, p.channels, VIPS_FORMAT_UCHAR);
+    image = image.copy(VImage::option()->set(
+        "interpretation", p.channels <= 2 ? VIPS_INTERPRETATION_B_W : VIPS_INTERPRETATION_sRGB));
+    return save(image, resampled.kind, encoder, quality);
   } catch (const vips::VError& e) {
     vips_error_clear();
     throw MeshIoError(name + ": libvips: " + first_line(e.what()));
   } catch (const std::invalid_argument& e) {
     throw MeshIoError(name + ": " + e.what());
   }
+}
+
+EncodedImage encode_image_candidate(const Image8& decoded, const ImageUse& use, double scale,
+                                    ImageEncoder encoder, int quality, const std::string& name) {
+  const std::string refusal = encoder_refusal(use, encoder, has_alpha(decoded));
+  if (!refusal.empty())
+    throw std::invalid_argument(name + ": " + encoder_name(encoder) + " refused: " + refusal);
+  return encode_resampled(resample_image_candidate(decoded, use, scale, name), encoder, quality, name);
 }
 
 EncodedImage encode_image_candidate(std::string_view bytes, const ImageUse& use, double scale,

@@ -57,4 +57,19 @@ EncodedImage encode_image_candidate(std::string_view bytes, const ImageUse& use,
 EncodedImage encode_image_candidate(const Image8& decoded, const ImageUse& use, double scale,
                                     ImageEncoder encoder, int quality, const std::string& name);
 
+// The two steps of that, for encoding one scale with many encoders and qualities: the pixels
+// resampled for the use (8-bit, colour bands then alpha where kept) once, then each encoding of
+// them. encode_resampled(resample_image_candidate(d, use, s, n), e, q, n) is exactly
+// encode_image_candidate(d, use, s, e, q, n), byte for byte. Same errors.
+struct ResampledImage {
+  Image8 pixels;
+  ImageUse use;                      // as given (for encoder_refusal)
+  ImageKind kind = ImageKind::Data;  // as resampled (a grey "normal map" is data)
+  bool source_alpha = false;         // the decoded image has an alpha channel (for encoder_refusal)
+};
+ResampledImage resample_image_candidate(const Image8& decoded, const ImageUse& use, double scale,
+                                        const std::string& name);
+EncodedImage encode_resampled(const ResampledImage& resampled, ImageEncoder encoder, int quality,
+                              const std::string& name);
+
 }  // namespace jt::codecs

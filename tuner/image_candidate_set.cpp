@@ -74,30 +74,53 @@ std::vector<ImageCandidate> smaller_image_candidates(const AssetImage& image, co
                                                      const std::string& name, std::size_t* encoded) {
   const bool has_alpha = any_alpha(decoded);
   const bool judge_alpha = use.alpha && has_alpha;
+  // One series per encoder and quality, its scales smallest first: bytes grow with the pixels, so
+  // once a series' candidate is no smaller than the original its larger scales cannot be either,
+  // and they are not encoded (the largest scales are the slowest to encode: at the full size a
+  // lossless copy of a photographic JPEG is never smaller). Rounds go through the scales in that
+  // order, each encoding its scale of every series still open, in parallel.
+  std::vector<double> scales =
+      image_scales(std::uint32_t(decoded.width), std::uint32_t(decoded.height), options.min_side);
+  std::reverse(scales.begin(), scales.end());
+  struct Series {
+    codecs::ImageEncoder encoder;
+    int quality;
+    bool open = true;
+  };
+  std::vector<Series> series;
+  for (const EncoderChoice& e : encoder_choices(options.encoders)) {
+    if (!codecs::encoder_refusal(use, e.encoder, has_alpha).empty()) continue;
+    // A palette keeps colours, not vectors or independent data channels.
+    if (e.encoder == codecs::ImageEncoder::PngPalette && use.kind() != codecs::ImageKind::Color) continue;
+    for (int q : e.lossy ? options.qualities : std::vector<int>{0}) series.push_back({e.encoder, q});
+  }
   std::vector<ImageCandidate> all;
-  for (double scale :
-       image_scales(std::uint32_t(decoded.width), std::uint32_t(decoded.height), options.min_side))
-    for (const EncoderChoice& e : encoder_choices(options.encoders)) {
-      if (!codecs::encoder_refusal(use, e.encoder, has_alpha).empty()) continue;
-      // A palette keeps colours, not vectors or independent data channels.
-      if (e.encoder == codecs::ImageEncoder::PngPalette && use.kind() != codecs::ImageKind::Color) continue;
-      const std::vector<int> qualities = e.lossy ? options.qualities : std::vector<int>{0};
-      for (int q : qualities) {
-        ImageCandidate c;
-        c.encoder = e.encoder;
-        c.quality = q;
-        c.scale = scale;
-        all.push_back(c);
-      }
+  for (double scale : scales) {
+    std::vector<std::size_t> round;  // indices into series
+    for (std::size_t k = 0; k < series.size(); ++k)
+      if (series[k].open) round.push_back(k);
+    if (round.empty()) break;
+    const std::size_t first = all.size();
+    for (std::size_t k : round) {
+      ImageCandidate c;
+      c.encoder = series[k].encoder;
+      c.quality = series[k].quality;
+      c.scale = scale;
+      all.push_back(c);
     }
-  tbb::parallel_for(std::size_t(0), all.size(), [&](std::size_t i) {
-    ImageCandidate& c = all[i];
-    c.image = codecs::encode_image_candidate(decoded, use, c.scale, c.encoder, c.quality, name);
-    c.bytes = c.image.bytes.size();
-    // Only candidates smaller than the original can be chosen: score no others.
-    if (c.bytes < image.bytes.size())
-      c.psnr = magnified_psnr(decoded, decode_image(c.image.bytes, name + " (candidate)"), judge_alpha);
-  });
+    // One resampling per scale, shared by its encoders.
+    const codecs::ResampledImage resampled = codecs::resample_image_candidate(decoded, use, scale, name);
+    tbb::parallel_for(first, all.size(), [&](std::size_t i) {
+      ImageCandidate& c = all[i];
+      c.image = codecs::encode_resampled(resampled, c.encoder, c.quality, name);
+      c.bytes = c.image.bytes.size();
+      // Only candidates smaller than the original can be chosen: score no others.
+      if (c.bytes < image.bytes.size())
+        c.psnr = magnified_psnr(decoded, decode_image(c.image.bytes, name + " (candidate)"), judge_alpha);
+    });
+    for (std::size_t j = 0; j < round.size(); ++j)
+      if (all[first + j].bytes >= image.bytes.size()) series[round[j]].open = false;
+  }
   if (encoded) *encoded = all.size();
   std::vector<ImageCandidate> smaller;
   for (ImageCandidate& c : all)

@@ -1,8 +1,10 @@
 // The candidates of one glTF image for the image search: every allowed scale x encoder x quality
-// (tuner/image_options.h), encoded once in parallel, each given a cheap image-space score (PSNR of
-// its pixels magnified back to the original's size, bilinearly as the renderer samples), and
-// reduced to the candidates no cheaper one beats on that score. The rendered JOD then only needs
-// judging along that one line, which runs from the cheapest candidate to the original itself.
+// (tuner/image_options.h), each scale resampled once and encoded by every encoder in parallel, a
+// series of one encoder and quality stopping at the first scale where it is no smaller than the
+// original; each candidate given a cheap image-space score (PSNR of its pixels magnified back to the
+// original's size, bilinearly as the renderer samples), and reduced to the candidates no cheaper
+// one beats on that score. The rendered JOD then only needs judging along that one line, which
+// runs from the cheapest candidate to the original itself.
 #pragma once
 
 #include <cstddef>
