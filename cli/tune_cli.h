@@ -147,6 +147,7 @@ struct GridCli {
     g.attributes.normal_auto = qn == "auto";
     g.attributes.texcoord_auto = qt == "auto";
     g.attributes.normal_error_deg = normal_error_deg;
+    g.attributes.finest_qp = g.qps.back();  // skin weights' bound: half the finest grid step tried
     if (!g.attributes.normal_auto) g.encode.qn = parse_bits(qn, "--qn");
     if (!g.attributes.texcoord_auto) g.encode.qt = parse_bits(qt, "--qt");
     if (!(normal_error_deg > 0.0)) throw std::runtime_error("--normal-error-deg must be > 0");

@@ -5,6 +5,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "codecs/attribute_round_trip.h"
+
 namespace jt::codecs {
 
 int texcoord_bits_for(double uv_range, double texels) {
@@ -58,6 +60,98 @@ NormalBits normal_bits_for(const VertexAttribute& normals, double max_error_deg)
     if (out.max_error_deg <= max_error_deg) break;
   }
   return out;
+}
+
+double worst_angle_deg(const VertexAttribute& original, const VertexAttribute& decoded) {
+  double worst_cos = 1.0;
+  const std::size_t n = std::min(original.count(), decoded.count());
+  for (std::size_t i = 0; i < n; ++i) {
+    const float* a = original.at(i);
+    const float* b = decoded.at(i);
+    const double la = std::sqrt(double(a[0]) * a[0] + double(a[1]) * a[1] + double(a[2]) * a[2]);
+    if (!(la > 0.0)) continue;
+    const double lb = std::sqrt(double(b[0]) * b[0] + double(b[1]) * b[1] + double(b[2]) * b[2]);
+    const double dot = double(a[0]) * b[0] + double(a[1]) * b[1] + double(a[2]) * b[2];
+    worst_cos = std::min(worst_cos, lb > 0.0 ? dot / (la * lb) : -1.0);
+  }
+  return std::acos(std::clamp(worst_cos, -1.0, 1.0)) * 180.0 / 3.14159265358979323846;
+}
+
+double worst_handedness_error(const VertexAttribute& original, const VertexAttribute& decoded) {
+  if (original.components < 4 || decoded.components < 4) return 0.0;
+  double worst = 0.0;
+  const std::size_t n = std::min(original.count(), decoded.count());
+  for (std::size_t i = 0; i < n; ++i)
+    worst = std::max(worst, std::fabs(double(decoded.at(i)[3]) - original.at(i)[3]));
+  return worst;
+}
+
+namespace {
+
+double srgb_encoded(double linear) {
+  const double c = std::clamp(linear, 0.0, 1.0);
+  return c <= 0.0031308 ? 12.92 * c : 1.055 * std::pow(c, 1.0 / 2.4) - 0.055;
+}
+
+}  // namespace
+
+double srgb_step_error(const VertexAttribute& original, const VertexAttribute& decoded) {
+  double worst = 0.0;
+  const std::size_t n = std::min(original.count(), decoded.count());
+  const int components = std::min(original.components, decoded.components);
+  for (std::size_t i = 0; i < n; ++i)
+    for (int k = 0; k < components; ++k) {
+      const double a = original.at(i)[k], b = decoded.at(i)[k];
+      const double shown = k < 3 ? std::fabs(srgb_encoded(b) - srgb_encoded(a))
+                                 : std::fabs(std::clamp(b, 0.0, 1.0) - std::clamp(a, 0.0, 1.0));
+      worst = std::max(worst, shown * 255.0);
+    }
+  return worst;
+}
+
+namespace {
+
+MeshoptBits meshopt_at(int MeshoptBits::*kind, int bits) {
+  MeshoptBits b;
+  b.*kind = bits;
+  return b;
+}
+
+bool in_unit_range(const VertexAttribute& a) {
+  return std::all_of(a.values.begin(), a.values.end(), [](float v) { return v >= 0.0f && v <= 1.0f; });
+}
+
+}  // namespace
+
+MeasuredBits draco_tangent_bits(const VertexAttribute& tangents, double max_error_deg) {
+  return fewest_bits_within(4, 24, max_error_deg, [&](int bits) {
+    return worst_angle_deg(tangents, draco_round_trip(tangents, bits));
+  });
+}
+
+MeasuredBits meshopt_tangent_bits(const VertexAttribute& tangents, double max_error_deg) {
+  return fewest_bits_within(4, 16, max_error_deg, [&](int bits) {
+    return worst_angle_deg(tangents, meshopt_round_trip(tangents, meshopt_at(&MeshoptBits::tangent, bits)));
+  });
+}
+
+MeasuredBits meshopt_normal_bits(const VertexAttribute& normals, double max_error_deg) {
+  return fewest_bits_within(4, 16, max_error_deg, [&](int bits) {
+    return worst_angle_deg(normals, meshopt_round_trip(normals, meshopt_at(&MeshoptBits::normal, bits)));
+  });
+}
+
+MeasuredBits draco_color_bits(const VertexAttribute& colors, int min_bits, double max_steps) {
+  return fewest_bits_within(std::clamp(min_bits, 1, 30), 30, max_steps, [&](int bits) {
+    return srgb_step_error(colors, draco_round_trip(colors, bits));
+  });
+}
+
+MeasuredBits meshopt_color_bits(const VertexAttribute& colors, int min_bits, double max_steps) {
+  if (!in_unit_range(colors)) return {0, 0.0, true};
+  return fewest_bits_within(std::clamp(min_bits, 1, 16), 16, max_steps, [&](int bits) {
+    return srgb_step_error(colors, meshopt_round_trip(colors, meshopt_at(&MeshoptBits::color, bits)));
+  });
 }
 
 }  // namespace jt::codecs

@@ -3,6 +3,7 @@
 #include <draco/compression/decode.h>
 #include <draco/compression/expert_encode.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <stdexcept>
@@ -50,9 +51,32 @@ void check_grid(const PositionGrid& grid, const VertexAttribute& position) {
   }
 }
 
+// JOINTS_n in the smallest unsigned type glTF allows for them that holds every index (UNSIGNED_BYTE
+// below 256, else UNSIGNED_SHORT): Draco stores the integers in that type, and the accessor the
+// writer makes from the decoded shape declares it. The values are unchanged.
+ComponentType smallest_joint_type(const VertexAttribute& joints) {
+  const float top =
+      joints.values.empty() ? 0.0f : *std::max_element(joints.values.begin(), joints.values.end());
+  return top < 256.0f ? ComponentType::Uint8 : ComponentType::Uint16;
+}
+
+bool narrows(const VertexAttribute& a) {
+  return starts_with(a.semantic, "JOINTS_") && a.component_type != ComponentType::Float && !a.normalized &&
+         a.component_type != smallest_joint_type(a) &&
+         (a.component_type == ComponentType::Uint16 || a.component_type == ComponentType::Uint32);
+}
+
 }  // namespace
 
-EncodedPrimitive encode_primitive(const PrimitiveGeometry& g, const PrimitiveBits& bits) {
+EncodedPrimitive encode_primitive(const PrimitiveGeometry& input, const PrimitiveBits& bits) {
+  PrimitiveGeometry narrowed;
+  const bool narrow = std::any_of(input.attributes.begin(), input.attributes.end(), narrows);
+  if (narrow) {
+    narrowed = input;
+    for (VertexAttribute& a : narrowed.attributes)
+      if (narrows(a)) a.component_type = smallest_joint_type(a);
+  }
+  const PrimitiveGeometry& g = narrow ? narrowed : input;
   check_bits(bits.position, "position");
   check_bits(bits.normal, "normal");
   check_bits(bits.texcoord, "texcoord");

@@ -42,6 +42,8 @@ struct EncodedPrimitive {
   double encode_seconds = 0, decode_seconds = 0;
 };
 
+// JOINTS_n come back (and so are written) in the smallest unsigned type that holds every index:
+// UNSIGNED_BYTE when all are below 256, else UNSIGNED_SHORT; their values are unchanged.
 // Throws std::invalid_argument for bits or speed out of range, a grid with a non-positive range or
 // not enclosing every position, or a grid without position quantization; MeshIoError for an
 // inconsistent primitive; std::runtime_error when Draco fails (e.g. no triangles).

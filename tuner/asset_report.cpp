@@ -22,7 +22,10 @@ nlohmann::json asset_json(const AssetOutcome& o) {
       bits[c.semantic] = {{"bits", c.bits ? nlohmann::json(c.bits) : nlohmann::json("lossless")},
                           {"rule", c.rule},
                           {"max_error", c.bits ? nlohmann::json(c.max_error) : nlohmann::json(0.0)},
-                          {"unit", c.unit}};
+                          {"unit", c.unit},
+                          {"meshopt",
+                           {{"bits", c.meshopt.bits ? nlohmann::json(c.meshopt.bits) : nlohmann::json("lossless")},
+                            {"max_error", c.meshopt.bits ? c.meshopt.max_error : 0.0}}}};
     prims.push_back({{"mesh", p.mesh},
                      {"primitive", p.primitive},
                      {"name", p.name},
