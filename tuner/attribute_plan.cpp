@@ -236,7 +236,8 @@ WeightsPlan weights_plan(const PrimitiveGeometry& g, const std::vector<codecs::S
     const double coarsest = error_with([](const VertexAttribute& w) {
       return codecs::meshopt_round_trip(w, meshopt_at(&codecs::MeshoptBits::weights, 1));
     });
-    if (!(coarsest > 0.0)) {
+    // Float rounding of the matrix blends leaves ~1e-16 where nothing moves.
+    if (!(coarsest > bound * 1e-6)) {
       out.rule = "lossless: no given pose moves the joints a vertex uses apart";
       return out;
     }
