@@ -111,12 +111,6 @@ double srgb_step_error(const VertexAttribute& original, const VertexAttribute& d
 
 namespace {
 
-MeshoptBits meshopt_at(int MeshoptBits::*kind, int bits) {
-  MeshoptBits b;
-  b.*kind = bits;
-  return b;
-}
-
 bool in_unit_range(const VertexAttribute& a) {
   return std::all_of(a.values.begin(), a.values.end(), [](float v) { return v >= 0.0f && v <= 1.0f; });
 }
@@ -131,13 +125,13 @@ MeasuredBits draco_tangent_bits(const VertexAttribute& tangents, double max_erro
 
 MeasuredBits meshopt_tangent_bits(const VertexAttribute& tangents, double max_error_deg) {
   return fewest_bits_within(4, 16, max_error_deg, [&](int bits) {
-    return worst_angle_deg(tangents, meshopt_round_trip(tangents, meshopt_at(&MeshoptBits::tangent, bits)));
+    return worst_angle_deg(tangents, meshopt_round_trip(tangents, meshopt_with(&MeshoptBits::tangent, bits)));
   });
 }
 
 MeasuredBits meshopt_normal_bits(const VertexAttribute& normals, double max_error_deg) {
   return fewest_bits_within(4, 16, max_error_deg, [&](int bits) {
-    return worst_angle_deg(normals, meshopt_round_trip(normals, meshopt_at(&MeshoptBits::normal, bits)));
+    return worst_angle_deg(normals, meshopt_round_trip(normals, meshopt_with(&MeshoptBits::normal, bits)));
   });
 }
 
@@ -150,7 +144,7 @@ MeasuredBits draco_color_bits(const VertexAttribute& colors, int min_bits, doubl
 MeasuredBits meshopt_color_bits(const VertexAttribute& colors, int min_bits, double max_steps) {
   if (!in_unit_range(colors)) return {0, 0.0, true};
   return fewest_bits_within(std::clamp(min_bits, 1, 16), 16, max_steps, [&](int bits) {
-    return srgb_step_error(colors, meshopt_round_trip(colors, meshopt_at(&MeshoptBits::color, bits)));
+    return srgb_step_error(colors, meshopt_round_trip(colors, meshopt_with(&MeshoptBits::color, bits)));
   });
 }
 

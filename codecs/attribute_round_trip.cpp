@@ -64,4 +64,10 @@ VertexAttribute meshopt_round_trip(const VertexAttribute& a, const MeshoptBits& 
   return std::move(encode_meshopt_primitive(g, b).decoded.attributes[1]);
 }
 
+MeshoptBits meshopt_with(int MeshoptBits::*kind, int bits) {
+  MeshoptBits b;
+  b.*kind = bits;
+  return b;
+}
+
 }  // namespace jt::codecs

@@ -22,5 +22,7 @@ VertexAttribute draco_round_trip(const VertexAttribute& a, int bits);
 // and decoded: the accessor values a viewer reads (e.g. int8 normalized for 8-bit normals), as
 // floats. Throws what encode_meshopt_primitive throws.
 VertexAttribute meshopt_round_trip(const VertexAttribute& a, const MeshoptBits& bits);
+// Default MeshoptBits with one kind's bits set (e.g. &MeshoptBits::tangent), for the round trip.
+MeshoptBits meshopt_with(int MeshoptBits::*kind, int bits);
 
 }  // namespace jt::codecs

@@ -26,12 +26,6 @@ std::string number(double v) {
   return buf;
 }
 
-codecs::MeshoptBits meshopt_at(int codecs::MeshoptBits::*kind, int bits) {
-  codecs::MeshoptBits b;
-  b.*kind = bits;
-  return b;
-}
-
 // Largest change of u or v after decoding, in uv units.
 double uv_error(const VertexAttribute& original, const VertexAttribute& decoded) {
   double worst = 0.0;
@@ -72,7 +66,8 @@ AttributeChoice texcoord_choice(const GltfAsset& asset, const AssetPrimitive& p,
   // meshopt: unorm16 with the top bits kept in [0, 1] (a step of 2^-bits of the whole unit, not of
   // the set's range), a power-of-two grid otherwise; measured on its decoded values.
   auto meshopt_error = [&](int bits) {
-    return uv_error(a, codecs::meshopt_round_trip(a, meshopt_at(&codecs::MeshoptBits::texcoord, bits))) *
+    return uv_error(
+               a, codecs::meshopt_round_trip(a, codecs::meshopt_with(&codecs::MeshoptBits::texcoord, bits))) *
            per_uv;
   };
   if (rules.texcoord_auto && texels > 0) {
@@ -92,7 +87,7 @@ AttributeChoice normal_choice(const VertexAttribute& a, const codecs::EncodeOpti
   c.unit = "degrees";
   auto meshopt_error = [&](int bits) {
     return codecs::worst_angle_deg(
-        a, codecs::meshopt_round_trip(a, meshopt_at(&codecs::MeshoptBits::normal, bits)));
+        a, codecs::meshopt_round_trip(a, codecs::meshopt_with(&codecs::MeshoptBits::normal, bits)));
   };
   if (rules.normal_auto) {
     const codecs::NormalBits nb = codecs::normal_bits_for(a, rules.normal_error_deg);
@@ -234,7 +229,7 @@ WeightsPlan weights_plan(const PrimitiveGeometry& g, const std::vector<codecs::S
     // sits in the same place at every pose given (the bind pose, often the rest pose): the weights
     // do not show there, and so cannot be judged. Bends always show them.
     const double coarsest = error_with([](const VertexAttribute& w) {
-      return codecs::meshopt_round_trip(w, meshopt_at(&codecs::MeshoptBits::weights, 1));
+      return codecs::meshopt_round_trip(w, codecs::meshopt_with(&codecs::MeshoptBits::weights, 1));
     });
     // Float rounding of the matrix blends leaves ~1e-16 where nothing moves.
     if (!(coarsest > bound * 1e-6)) {
@@ -253,7 +248,7 @@ WeightsPlan weights_plan(const PrimitiveGeometry& g, const std::vector<codecs::S
   }
   const codecs::MeasuredBits meshopt = codecs::fewest_bits_within(1, 16, bound, [&](int bits) {
     return error_with([bits](const VertexAttribute& w) {
-      return codecs::meshopt_round_trip(w, meshopt_at(&codecs::MeshoptBits::weights, bits));
+      return codecs::meshopt_round_trip(w, codecs::meshopt_with(&codecs::MeshoptBits::weights, bits));
     });
   });
   if (meshopt.met) out.meshopt_bits = meshopt.bits, out.meshopt_error = meshopt.max_error;
