@@ -32,6 +32,7 @@ jt::tuner::AttributeRules rules_of(EncodeArgs& a) {
   rules.normal_auto = a.qn == "auto";
   rules.texcoord_auto = a.qt == "auto";
   rules.normal_error_deg = a.normal_error_deg;
+  rules.finest_qp = a.options.qp;  // skin weights: within half this --qp's grid step
   if (!rules.normal_auto) a.options.qn = jt::cli::parse_bits(a.qn, "--qn");
   if (!rules.texcoord_auto) a.options.qt = jt::cli::parse_bits(a.qt, "--qt");
   return rules;
