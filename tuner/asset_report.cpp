@@ -19,13 +19,14 @@ nlohmann::json asset_json(const AssetOutcome& o) {
   for (const PrimitiveOutcome& p : o.primitives) {
     nlohmann::json bits = nlohmann::json::object();
     for (const AttributeChoice& c : p.attribute_bits)
-      bits[c.semantic] = {{"bits", c.bits ? nlohmann::json(c.bits) : nlohmann::json("lossless")},
-                          {"rule", c.rule},
-                          {"max_error", c.bits ? nlohmann::json(c.max_error) : nlohmann::json(0.0)},
-                          {"unit", c.unit},
-                          {"meshopt",
-                           {{"bits", c.meshopt.bits ? nlohmann::json(c.meshopt.bits) : nlohmann::json("lossless")},
-                            {"max_error", c.meshopt.bits ? c.meshopt.max_error : 0.0}}}};
+      bits[c.semantic] = {
+          {"bits", c.bits ? nlohmann::json(c.bits) : nlohmann::json("lossless")},
+          {"rule", c.rule},
+          {"max_error", c.bits ? nlohmann::json(c.max_error) : nlohmann::json(0.0)},
+          {"unit", c.unit},
+          {"meshopt",
+           {{"bits", c.meshopt.bits ? nlohmann::json(c.meshopt.bits) : nlohmann::json("lossless")},
+            {"max_error", c.meshopt.bits ? c.meshopt.max_error : 0.0}}}};
     prims.push_back({{"mesh", p.mesh},
                      {"primitive", p.primitive},
                      {"name", p.name},
