@@ -28,6 +28,7 @@ struct LodArgs {
   jt::cli::AppearanceCli appearance;
   jt::cli::RenderViewsCli rendered;
   jt::cli::InputCli input;
+  jt::cli::CodecCli codec;
 };
 
 struct LodOutcome {
@@ -66,6 +67,7 @@ LodOutcome build_and_write(const LodArgs& a) {
   o.threshold = a.threshold;
   o.viewing = a.viewing.spec();
   o.distance_model = a.viewing.model();
+  o.encode.codec = a.codec.choice();
 
   LodTable table = build_lod_table(loaded.mesh, o, input.source({}, o.encode));
   nlohmann::json j = a.out_dir.empty() ? lod_json(table, o) : write_lod_dir(table, o, a.out_dir);
@@ -124,6 +126,7 @@ void add_lod_options(CLI::App& app, LodArgs* a) {
                  "Draco-encode every level at N bits, or 'auto': per level the cheapest qp "
                  "within budget at its swap distance (default: uncompressed)");
   app.add_option("--auto-qp", a->auto_qps, "qps --qp auto chooses from")->capture_default_str();
+  a->codec.add(app);
   app.add_option("--criterion", a->criterion,
                  "cumulative: JOD(L0->Li) >= -i*delta; step: JOD(L(i-1)->Li) >= -delta")
       ->check(CLI::IsMember({"cumulative", "step"}))

@@ -96,6 +96,22 @@ inline int parse_bits(const std::string& text, const std::string& flag) {
   return bits;
 }
 
+// --codec (tune, tune-all, rd, lod and the Python module): which codec glTF primitives are written with.
+struct CodecCli {
+  std::string codec = to_string(codecs::EncodeOptions{}.codec);
+
+  void add(CLI::App& app) {
+    app.add_option("--codec", codec,
+                   "glTF assets: auto (per primitive the smaller of Draco and EXT_meshopt_compression, or "
+                   "its encoding as read, and never a file larger than the input), draco or meshopt "
+                   "(forced; meshopt falls back to Draco where it cannot take a primitive). Bare meshes: "
+                   "Draco")
+        ->check(CLI::IsMember({"auto", "draco", "meshopt"}))
+        ->capture_default_str();
+  }
+  codecs::CodecChoice choice() const { return codecs::parse_codec_choice(codec); }
+};
+
 // The candidate grid's options: --ratios, --qp, --metric, --container, --qn, --qt, --speed.
 struct GridCli {
   std::string ratios = format_ratio_list(GridOptions{}.ratios);
@@ -105,8 +121,10 @@ struct GridCli {
   std::string qn = "auto", qt = "auto";
   double normal_error_deg = AttributeRules{}.normal_error_deg;
   int speed = codecs::EncodeOptions{}.speed;
+  CodecCli codec;
 
   void add(CLI::App& app) {
+    codec.add(app);
     app.add_option("--ratios", ratios, "QEM levels as fractions of the triangles")->capture_default_str();
     app.add_option(
            "--qp", qp,
@@ -151,6 +169,7 @@ struct GridCli {
     if (!g.attributes.texcoord_auto) g.encode.qt = parse_bits(qt, "--qt");
     if (!(normal_error_deg > 0.0)) throw std::runtime_error("--normal-error-deg must be > 0");
     g.encode.speed = speed;
+    g.encode.codec = codec.choice();
     return g;
   }
 };

@@ -18,4 +18,23 @@ void check_options(const EncodeOptions& o) {
   check("speed", o.speed, 0, 10);
 }
 
+CodecChoice parse_codec_choice(const std::string& name) {
+  if (name == "auto") return CodecChoice::Auto;
+  if (name == "draco") return CodecChoice::Draco;
+  if (name == "meshopt") return CodecChoice::Meshopt;
+  throw std::invalid_argument("codec must be auto, draco or meshopt, got '" + name + "'");
+}
+
+std::string to_string(CodecChoice codec) {
+  switch (codec) {
+    case CodecChoice::Draco:
+      return "draco";
+    case CodecChoice::Meshopt:
+      return "meshopt";
+    case CodecChoice::Auto:
+      break;
+  }
+  return "auto";
+}
+
 }  // namespace jt::codecs

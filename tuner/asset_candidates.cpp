@@ -7,6 +7,7 @@
 #include "core/gltf_writer.h"
 #include "core/mesh_readers.h"
 #include "core/primitive_weld.h"
+#include "tuner/primitive_encoding.h"
 
 namespace jt::tuner {
 
@@ -27,16 +28,14 @@ std::size_t plain_bytes(const PrimitiveGeometry& g) {
   return total;
 }
 
-// The writer's view of encoded primitives: a replacement for every tuned one (`storage` holds them).
-AssetReplacements draco_slots(const GltfAsset& asset, const std::vector<codecs::EncodedPrimitive>& prims,
-                              std::vector<DracoReplacement>& storage) {
+// The writer's view of encoded primitives: a replacement for every tuned one that is not kept as
+// read (`storage` holds them).
+AssetReplacements encoded_slots(const GltfAsset& asset, const std::vector<PrimitiveEncoding>& prims,
+                                std::vector<DracoReplacement>& storage) {
   storage.assign(prims.size(), {});
   AssetReplacements slots(prims.size(), nullptr);
-  for (std::size_t i = 0; i < prims.size(); ++i) {
-    if (!asset.primitives[i].tuned) continue;
-    storage[i] = {prims[i].stream, prims[i].attribute_ids, &prims[i].decoded};
-    slots[i] = &storage[i];
-  }
+  for (std::size_t i = 0; i < prims.size(); ++i)
+    if (asset.primitives[i].tuned) slots[i] = prims[i].replacement(storage[i]);
   return slots;
 }
 
@@ -119,43 +118,43 @@ const std::vector<lod::LodLevel>& AssetSource::build_levels(const std::vector<do
   return levels_;
 }
 
-std::vector<codecs::EncodedPrimitive> AssetSource::encode_all(std::size_t level,
-                                                              const codecs::EncodeOptions& options) const {
-  std::vector<codecs::EncodedPrimitive> out(asset_->primitives.size());
+bool AssetSource::is_input_geometry(std::size_t i, std::size_t level) const {
+  return level == kInput || chains_[i].empty() || (level < levels_.size() && levels_[level].ratio >= 1.0);
+}
+
+std::vector<PrimitiveEncoding> AssetSource::encode_all(std::size_t level,
+                                                       const codecs::EncodeOptions& options) const {
+  std::vector<PrimitiveEncoding> out(asset_->primitives.size());
   for (std::size_t i = 0; i < out.size(); ++i) {
     if (!asset_->primitives[i].tuned) continue;
-    codecs::PrimitiveBits bits = primitive_bits(options);
-    apply_plan(plans_[i], bits);
-    if (const std::optional<MeshGrid> g = grid_of(i, options.qp)) {
-      bits.grid = g->grid;
-      bits.position = g->bits;
-    }
-    out[i] = codecs::encode_primitive(geometry(i, level), bits);
+    out[i] = encode_tuned_primitive(geometry(i, level), asset_->primitives[i], plans_[i],
+                                    grid_of(i, options.qp), options, is_input_geometry(i, level));
   }
   return out;
 }
 
 codecs::Encoded AssetSource::encode_at(std::size_t level, const codecs::EncodeOptions& options) const {
-  std::vector<codecs::EncodedPrimitive> prims = encode_all(level, options);
+  std::vector<PrimitiveEncoding> prims = encode_all(level, options);
   codecs::Encoded out;
   out.qp = options.qp;
   std::vector<DracoReplacement> replacements;
-  const AssetReplacements slots = draco_slots(*asset_, prims, replacements);
+  const AssetReplacements slots = encoded_slots(*asset_, prims, replacements);
   for (std::size_t i = 0; i < prims.size(); ++i) {
     if (!asset_->primitives[i].tuned) continue;
-    out.drc_bytes += prims[i].stream.size();
-    out.encode_seconds += prims[i].encode_seconds;
-    out.decode_seconds += prims[i].decode_seconds;
+    out.drc_bytes += prims[i].stream_bytes();
+    out.encode_seconds += prims[i].encode_seconds();
+    out.decode_seconds += prims[i].decode_seconds();
   }
   out.glb_bytes = serialized_size(*asset_, slots, AssetFormat::Glb, "candidate");
-  out.decoded =
-      asset_world_mesh(*asset_, [&](std::size_t i) -> const PrimitiveGeometry& { return prims[i].decoded; });
+  out.decoded = asset_world_mesh(
+      *asset_, [&](std::size_t i) -> const PrimitiveGeometry& { return prims[i].decoded(); });
   CleanReport report;
   clean_mesh(out.decoded, asset_->name + " (candidate)", report);
   out.collapsed_faces = report.dropped_degenerate_faces;
   out.collapsed_vertices = report.dropped_unreferenced_vertices;
   out.primitives.resize(prims.size());
-  for (std::size_t i = 0; i < prims.size(); ++i) out.primitives[i] = std::move(prims[i].decoded);
+  for (std::size_t i = 0; i < prims.size(); ++i)
+    if (asset_->primitives[i].tuned) out.primitives[i] = prims[i].decoded();
   return out;
 }
 
@@ -174,16 +173,16 @@ std::size_t AssetSource::write(std::size_t level, const codecs::EncodeOptions& o
 
 std::size_t AssetSource::write(std::size_t level, const codecs::EncodeOptions& options,
                                const std::string& path, const ImageReplacements& images) const {
-  const std::vector<codecs::EncodedPrimitive> prims = encode_all(level, options);
+  const std::vector<PrimitiveEncoding> prims = encode_all(level, options);
   std::vector<DracoReplacement> replacements;
-  return write_asset(*asset_, draco_slots(*asset_, prims, replacements), path, images);
+  return write_asset(*asset_, encoded_slots(*asset_, prims, replacements), path, images);
 }
 
 std::size_t AssetSource::glb_bytes(std::size_t level, const codecs::EncodeOptions& options,
                                    const ImageReplacements& images) const {
-  const std::vector<codecs::EncodedPrimitive> prims = encode_all(level, options);
+  const std::vector<PrimitiveEncoding> prims = encode_all(level, options);
   std::vector<DracoReplacement> replacements;
-  return serialized_size(*asset_, draco_slots(*asset_, prims, replacements), AssetFormat::Glb, "candidate",
+  return serialized_size(*asset_, encoded_slots(*asset_, prims, replacements), AssetFormat::Glb, "candidate",
                          images);
 }
 
@@ -226,7 +225,7 @@ std::size_t AssetSource::uncompressed_geometry_bytes() const {
 
 std::vector<AssetSource::PrimitivePair> AssetSource::primitive_pairs(
     std::size_t level, const codecs::EncodeOptions& options) const {
-  const std::vector<codecs::EncodedPrimitive> prims = encode_all(level, options);
+  const std::vector<PrimitiveEncoding> prims = encode_all(level, options);
   std::vector<PrimitivePair> out(prims.size());
   for (std::size_t i = 0; i < prims.size(); ++i) {
     if (!asset_->primitives[i].tuned) continue;
@@ -236,7 +235,7 @@ std::vector<AssetSource::PrimitivePair> AssetSource::primitive_pairs(
     if (!drawn) continue;
     std::vector<const PrimitiveGeometry*> ref(prims.size(), nullptr), cand(prims.size(), nullptr);
     ref[i] = &asset_->primitives[i].geometry;
-    cand[i] = &prims[i].decoded;
+    cand[i] = &prims[i].decoded();
     out[i].reference = instances_world_mesh(*asset_, ref);
     out[i].candidate = instances_world_mesh(*asset_, cand);
     CleanReport report;
@@ -246,10 +245,42 @@ std::vector<AssetSource::PrimitivePair> AssetSource::primitive_pairs(
   return out;
 }
 
+std::vector<PrimitiveEncoding> AssetSource::as_read() const {
+  std::vector<PrimitiveEncoding> out(asset_->primitives.size());
+  for (std::size_t i = 0; i < out.size(); ++i) {
+    out[i].codec = PrimitiveCodec::Input;
+    out[i].input = &asset_->primitives[i].geometry;
+    out[i].input_bytes = out[i].bytes = asset_->primitives[i].geometry_bytes;
+  }
+  return out;
+}
+
+std::size_t AssetSource::unchanged_bytes() const {
+  std::vector<DracoReplacement> replacements;
+  return serialized_size(*asset_, encoded_slots(*asset_, as_read(), replacements), AssetFormat::Glb, "input");
+}
+
+std::size_t AssetSource::write_unchanged(const std::string& path) const {
+  std::vector<DracoReplacement> replacements;
+  return write_asset(*asset_, encoded_slots(*asset_, as_read(), replacements), path);
+}
+
+AssetOutcome AssetSource::describe_unchanged(const codecs::EncodeOptions& options) const {
+  AssetOutcome out = describe_encoded(as_read(), options, {});
+  out.position_step = 0.0;  // nothing was requantized
+  return out;
+}
+
 AssetOutcome AssetSource::describe(std::size_t level, const codecs::EncodeOptions& options,
                                    const ImageReplacements& images) const {
-  const std::vector<codecs::EncodedPrimitive> prims = encode_all(level, options);
+  return describe_encoded(encode_all(level, options), options, images);
+}
+
+AssetOutcome AssetSource::describe_encoded(const std::vector<PrimitiveEncoding>& prims,
+                                           const codecs::EncodeOptions& options,
+                                           const ImageReplacements& images) const {
   AssetOutcome out;
+  out.codec_choice = to_string(options.codec);
   out.input_bytes = asset_->input_bytes;
   out.image_bytes_in = asset_->image_bytes();
   out.image_bytes = out.image_bytes_in;
@@ -264,7 +295,7 @@ AssetOutcome AssetSource::describe(std::size_t level, const codecs::EncodeOption
   }
   out.position_step = grid_.world_side / (std::ldexp(1.0, options.qp) - 1.0);
   std::vector<DracoReplacement> replacements;
-  const AssetReplacements slots = draco_slots(*asset_, prims, replacements);
+  const AssetReplacements slots = encoded_slots(*asset_, prims, replacements);
   const nlohmann::json& meshes = asset_->doc["meshes"];
   for (std::size_t i = 0; i < prims.size(); ++i) {
     const AssetPrimitive& p = asset_->primitives[i];
@@ -280,27 +311,41 @@ AssetOutcome AssetSource::describe(std::size_t level, const codecs::EncodeOption
     if (p.tuned) {
       o.faces_in = p.geometry.num_triangles();
       o.vertices_in = p.geometry.num_vertices();
-      o.faces_out = prims[i].decoded.num_triangles();
-      o.vertices_out = prims[i].decoded.num_vertices();
-      o.bytes_out = prims[i].stream.size();
-      o.qp = options.qp;
-      o.attribute_bits = plans_[i];
-      for (const AttributeChoice& c : plans_[i]) {
-        if (c.semantic == "NORMAL") o.qn = c.bits;
-        if (c.semantic.rfind("TEXCOORD_", 0) == 0) o.qt = std::max(o.qt, c.bits);
-        if (c.semantic.rfind("COLOR_", 0) == 0) o.qc = std::max(o.qc, c.bits);
-        if (c.semantic == "TANGENT" || c.semantic.rfind("WEIGHTS_", 0) == 0) o.qg = std::max(o.qg, c.bits);
+      const PrimitiveEncoding& e = prims[i];
+      o.faces_out = e.decoded().num_triangles();
+      o.vertices_out = e.decoded().num_vertices();
+      o.bytes_out = e.stream_bytes();
+      o.codec = to_string(e.codec);
+      o.codec_note = e.note;
+      o.draco_bytes = e.draco_bytes;
+      o.meshopt_bytes = e.meshopt_bytes;
+      o.input_bytes = e.input_bytes;
+      o.decode_seconds = e.decode_seconds();
+      if (e.codec == PrimitiveCodec::Draco) out.decode_seconds_draco += o.decode_seconds;
+      if (e.codec == PrimitiveCodec::Meshopt) out.decode_seconds_meshopt += o.decode_seconds;
+      // Kept as read: none of the candidate's bits apply to it.
+      if (e.codec != PrimitiveCodec::Input) {
+        o.qp = options.qp;
+        o.attribute_bits = plans_[i];
+        for (const AttributeChoice& c : plans_[i]) {
+          if (c.semantic == "NORMAL") o.qn = c.bits;
+          if (c.semantic.rfind("TEXCOORD_", 0) == 0) o.qt = std::max(o.qt, c.bits);
+          if (c.semantic.rfind("COLOR_", 0) == 0) o.qc = std::max(o.qc, c.bits);
+          if (c.semantic == "TANGENT" || c.semantic.rfind("WEIGHTS_", 0) == 0) o.qg = std::max(o.qg, c.bits);
+        }
+        // Position: bits over the asset's largest side, and the largest error that leaves.
+        const double step = grid_.world_side / (std::ldexp(1.0, options.qp) - 1.0);
+        o.attribute_bits.insert(
+            o.attribute_bits.begin(),
+            AttributeChoice{"POSITION", options.qp,
+                            "the asset's grid: " + std::to_string(options.qp) + " bits over its largest side",
+                            step / 2 * std::sqrt(3.0), "units"});
       }
-      // Position: bits over the asset's largest side, and the largest error that leaves.
-      const double step = grid_.world_side / (std::ldexp(1.0, options.qp) - 1.0);
-      o.attribute_bits.insert(
-          o.attribute_bits.begin(),
-          AttributeChoice{"POSITION", options.qp,
-                          "the asset's grid: " + std::to_string(options.qp) + " bits over its largest side",
-                          step / 2 * std::sqrt(3.0), "units"});
     } else {
       o.bytes_out = p.geometry_bytes;
+      o.codec = "input";
     }
+    ++out.codec_counts[o.codec];
     out.geometry_bytes_out += o.bytes_out;
     out.primitives.push_back(std::move(o));
   }

@@ -6,6 +6,7 @@
 // written file give the same geometry.
 #pragma once
 
+#include <map>
 #include <memory>
 #include <string>
 #include <vector>
@@ -18,6 +19,7 @@
 #include "tuner/candidate_source.h"
 #include "tuner/image_outcome.h"
 #include "tuner/position_grid.h"
+#include "tuner/primitive_encoding.h"
 
 namespace jt::tuner {
 
@@ -38,6 +40,12 @@ struct PrimitiveOutcome {
   // geometric metrics: for the report only; the asset's JOD is the merged mesh's.
   std::optional<double> jod, msdm2, fmpd;
   std::size_t bytes_in = 0, bytes_out = 0;
+  // How it is written: "draco", "meshopt" or "input" (its own encoding as read; every untuned
+  // primitive), why a codec could not take it, what each option cost the file when tried (0: not
+  // tried; tuner/primitive_encoding.h), and the chosen codec's decoding time for it.
+  std::string codec = "input", codec_note;
+  std::size_t draco_bytes = 0, meshopt_bytes = 0, input_bytes = 0;
+  double decode_seconds = 0.0;
 };
 
 struct AssetOutcome {
@@ -54,6 +62,14 @@ struct AssetOutcome {
   std::optional<std::size_t> images_judged, images_encoded, keep_file_bytes;
   std::optional<double> images_seconds, images_rendered_jod;
   std::string images_note;
+  // --codec as asked ("auto", "draco", "meshopt"), how many primitives each codec writes, and the
+  // libraries' decoding time of the primitives written with each (their own decoders).
+  std::string codec_choice = "auto";
+  std::map<std::string, std::size_t> codec_counts;
+  double decode_seconds_draco = 0.0, decode_seconds_meshopt = 0.0;
+  // The whole input written unchanged because every candidate within budget was larger (Auto).
+  bool kept_input = false;
+  std::string kept_input_reason;
 };
 
 codecs::PrimitiveBits primitive_bits(const codecs::EncodeOptions& options);
@@ -99,6 +115,11 @@ class AssetSource : public CandidateSource {
   // `images`: the replacements the file is written with (image_bytes is then the output's).
   AssetOutcome describe(std::size_t level, const codecs::EncodeOptions& options,
                         const ImageReplacements& images = {}) const;
+  // The input as it came in (every primitive and image as read): what its file costs, the file
+  // written, and its description (codec "input" everywhere). `options` only names the codec choice.
+  std::size_t unchanged_bytes() const;
+  std::size_t write_unchanged(const std::string& path) const;
+  AssetOutcome describe_unchanged(const codecs::EncodeOptions& options) const;
   const GltfAsset& asset() const { return *asset_; }
   std::shared_ptr<const GltfAsset> gltf_asset() const override { return asset_; }
 
@@ -106,8 +127,12 @@ class AssetSource : public CandidateSource {
   // The geometry of primitive i at `level` (SIZE_MAX: the input).
   const PrimitiveGeometry& geometry(std::size_t i, std::size_t level) const;
   AssetReplacements uncompressed_slots(std::size_t level, std::vector<DracoReplacement>& storage) const;
-  std::vector<codecs::EncodedPrimitive> encode_all(std::size_t level,
-                                                   const codecs::EncodeOptions& options) const;
+  std::vector<PrimitiveEncoding> encode_all(std::size_t level, const codecs::EncodeOptions& options) const;
+  std::vector<PrimitiveEncoding> as_read() const;
+  AssetOutcome describe_encoded(const std::vector<PrimitiveEncoding>& prims,
+                                const codecs::EncodeOptions& options, const ImageReplacements& images) const;
+  // Primitive i's geometry at `level` is the input's own (so its encoding as read is a candidate).
+  bool is_input_geometry(std::size_t i, std::size_t level) const;
   codecs::Encoded encode_at(std::size_t level, const codecs::EncodeOptions& options) const;
 
   std::shared_ptr<const GltfAsset> asset_;

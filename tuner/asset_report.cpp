@@ -23,28 +23,36 @@ nlohmann::json asset_json(const AssetOutcome& o) {
                           {"rule", c.rule},
                           {"max_error", c.bits ? nlohmann::json(c.max_error) : nlohmann::json(0.0)},
                           {"unit", c.unit}};
-    prims.push_back({{"mesh", p.mesh},
-                     {"primitive", p.primitive},
-                     {"name", p.name},
-                     {"tuned", p.tuned},
-                     {"reason", p.tuned ? nlohmann::json(nullptr) : nlohmann::json(p.reason)},
-                     {"reference", p.draco_input ? "the decoded Draco input" : "the input"},
-                     {"faces_in", p.faces_in},
-                     {"faces_out", p.faces_out},
-                     {"vertices_in", p.vertices_in},
-                     {"vertices_out", p.vertices_out},
-                     {"qp", bits_or_null(p.qp)},
-                     {"qn", bits_or_null(p.qn)},
-                     {"qt", bits_or_null(p.qt)},
-                     {"qc", bits_or_null(p.qc)},
-                     {"qg", p.tuned ? (p.qg ? nlohmann::json(p.qg) : nlohmann::json("lossless"))
-                                    : nlohmann::json(nullptr)},
-                     {"attribute_bits", bits},
-                     {"bytes_in", p.bytes_in},
-                     {"bytes_out", p.bytes_out},
-                     {"jod", p.jod ? nlohmann::json(*p.jod) : nlohmann::json(nullptr)},
-                     {"msdm2", p.msdm2 ? nlohmann::json(*p.msdm2) : nlohmann::json(nullptr)},
-                     {"fmpd", p.fmpd ? nlohmann::json(*p.fmpd) : nlohmann::json(nullptr)}});
+    prims.push_back(
+        {{"mesh", p.mesh},
+         {"primitive", p.primitive},
+         {"name", p.name},
+         {"tuned", p.tuned},
+         {"reason", p.tuned ? nlohmann::json(nullptr) : nlohmann::json(p.reason)},
+         {"reference", p.draco_input ? "the decoded Draco input" : "the input"},
+         {"faces_in", p.faces_in},
+         {"faces_out", p.faces_out},
+         {"vertices_in", p.vertices_in},
+         {"vertices_out", p.vertices_out},
+         {"qp", bits_or_null(p.qp)},
+         {"qn", bits_or_null(p.qn)},
+         {"qt", bits_or_null(p.qt)},
+         {"qc", bits_or_null(p.qc)},
+         {"qg",
+          p.tuned ? (p.qg ? nlohmann::json(p.qg) : nlohmann::json("lossless")) : nlohmann::json(nullptr)},
+         {"attribute_bits", bits},
+         {"bytes_in", p.bytes_in},
+         {"bytes_out", p.bytes_out},
+         {"codec", p.codec},
+         {"codec_note", p.codec_note.empty() ? nlohmann::json(nullptr) : nlohmann::json(p.codec_note)},
+         {"codec_bytes",
+          {{"draco", p.draco_bytes ? nlohmann::json(p.draco_bytes) : nlohmann::json(nullptr)},
+           {"meshopt", p.meshopt_bytes ? nlohmann::json(p.meshopt_bytes) : nlohmann::json(nullptr)},
+           {"input", p.input_bytes ? nlohmann::json(p.input_bytes) : nlohmann::json(nullptr)}}},
+         {"decode_seconds", p.decode_seconds},
+         {"jod", p.jod ? nlohmann::json(*p.jod) : nlohmann::json(nullptr)},
+         {"msdm2", p.msdm2 ? nlohmann::json(*p.msdm2) : nlohmann::json(nullptr)},
+         {"fmpd", p.fmpd ? nlohmann::json(*p.fmpd) : nlohmann::json(nullptr)}});
   }
   nlohmann::json images = nlohmann::json::array();
   for (const ImageOutcome& i : o.images) {
@@ -93,6 +101,18 @@ nlohmann::json asset_json(const AssetOutcome& o) {
       {"geometry_bytes_in", o.geometry_bytes_in},
       {"geometry_bytes_out", o.geometry_bytes_out},
       {"other_bytes", o.other_bytes},
+      {"codec",
+       {{"choice", o.codec_choice},
+        {"primitives", o.codec_counts},
+        {"rule",
+         o.codec_choice == "auto"
+             ? "per primitive the fewest bytes of draco, meshopt and its encoding as read; the file no "
+               "larger than the input"
+             : "forced: every tuned primitive " + o.codec_choice +
+                   " where the codec takes it (codec_note says where not)"}}},
+      {"decode_seconds", {{"draco", o.decode_seconds_draco}, {"meshopt", o.decode_seconds_meshopt}}},
+      {"kept_input", o.kept_input},
+      {"kept_input_reason", o.kept_input ? nlohmann::json(o.kept_input_reason) : nlohmann::json(nullptr)},
       {"primitives", prims}};
 }
 
@@ -106,6 +126,14 @@ std::string asset_summary(const AssetOutcome& o) {
                 o.geometry_bytes_in, o.geometry_bytes_out,
                 saved_percent(o.geometry_bytes_in, o.geometry_bytes_out), o.image_bytes_in, o.image_bytes,
                 o.image_bytes == o.image_bytes_in ? " (kept)" : "");
+  out << buf;
+  if (o.kept_input) out << "  " << o.kept_input_reason << "\n";
+  std::string counts;
+  for (const auto& [codec, n] : o.codec_counts)
+    counts += (counts.empty() ? "" : ", ") + std::to_string(n) + " " + codec;
+  std::snprintf(buf, sizeof buf, "  codec %s: primitives %s; decoding %.2f ms Draco, %.2f ms meshopt\n",
+                o.codec_choice.c_str(), counts.c_str(), 1e3 * o.decode_seconds_draco,
+                1e3 * o.decode_seconds_meshopt);
   out << buf;
   if (o.images_rendered_jod) {
     std::snprintf(
@@ -136,6 +164,8 @@ std::string asset_summary(const AssetOutcome& o) {
   for (const PrimitiveOutcome& p : o.primitives) {
     if (!p.tuned)
       out << "  mesh " << p.mesh << " primitive " << p.primitive << " kept as it was: " << p.reason << "\n";
+    if (p.tuned && !p.codec_note.empty())
+      out << "  mesh " << p.mesh << " primitive " << p.primitive << ": " << p.codec_note << "\n";
     if (p.tuned && p.draco_input)
       out << "  mesh " << p.mesh << " primitive " << p.primitive
           << " was Draco-compressed already: the reference is the decoded input\n";

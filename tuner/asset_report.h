@@ -11,7 +11,9 @@ namespace jt::tuner {
 
 // {input_bytes, output_bytes, image_bytes, geometry_bytes_in, geometry_bytes_out, other_bytes,
 //  primitives:[{mesh, primitive, name, tuned, reason, reference, faces_in, faces_out, vertices_in,
-//  vertices_out, qp, qn, qt, qc, bytes_in, bytes_out}]}
+//  vertices_out, qp, qn, qt, qc, bytes_in, bytes_out, codec, codec_note, codec_bytes, decode_seconds}],
+//  codec: {choice, primitives: {codec: count}, rule}, decode_seconds: {draco, meshopt}, kept_input,
+//  kept_input_reason}
 nlohmann::json asset_json(const AssetOutcome& outcome);
 // Lines for the printed summary: whole-file bytes before and after, geometry alone, and every
 // primitive left as it was with its reason.

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <optional>
 
 #include "codecs/attribute_bits.h"
 #include "core/gltf_materials.h"
@@ -115,6 +116,23 @@ std::vector<PrimitivePlan> plan_attribute_bits(const GltfAsset& asset,
 void apply_plan(const PrimitivePlan& plan, codecs::PrimitiveBits& bits) {
   bits.per_semantic.clear();
   for (const AttributeChoice& c : plan) bits.per_semantic.emplace_back(c.semantic, c.bits);
+}
+
+void apply_plan(const PrimitivePlan& plan, codecs::MeshoptBits& bits) {
+  // One setting covers every set of a kind: the finest any of them asks for, 0 (exact) the finest.
+  const auto finest = [](std::optional<int>& kind, int b, int least, int most) {
+    const int wanted = b == 0 || b > most ? 0 : std::max(b, least);
+    if (!kind || wanted == 0 || (*kind != 0 && wanted > *kind)) kind = wanted;
+  };
+  std::optional<int> normal, texcoord, color;
+  for (const AttributeChoice& c : plan) {
+    if (c.semantic == "NORMAL") finest(normal, c.bits, 4, 16);
+    if (starts_with(c.semantic, "TEXCOORD_")) finest(texcoord, c.bits, 1, 24);
+    if (starts_with(c.semantic, "COLOR_")) finest(color, c.bits, 1, 16);
+  }
+  if (normal) bits.normal = *normal;
+  if (texcoord) bits.texcoord = *texcoord;
+  if (color) bits.color = *color;
 }
 
 }  // namespace jt::tuner

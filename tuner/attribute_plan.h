@@ -17,6 +17,7 @@
 
 #include "codecs/draco_codec.h"
 #include "codecs/draco_primitive_codec.h"
+#include "codecs/meshopt_primitive_codec.h"
 #include "core/gltf_asset.h"
 
 namespace jt::tuner {
@@ -48,5 +49,10 @@ std::vector<PrimitivePlan> plan_attribute_bits(const GltfAsset& asset,
 
 // The plan as the codec's per-semantic bits.
 void apply_plan(const PrimitivePlan& plan, codecs::PrimitiveBits& bits);
+
+// The same plan for the meshopt codec: normal, texture-coordinate and colour bits. Bits past what
+// the meshopt codec stores (normals 16, texture coordinates 24, colours 16) and lossless choices keep
+// the attribute exact, so meshopt is never coarser than the plan.
+void apply_plan(const PrimitivePlan& plan, codecs::MeshoptBits& bits);
 
 }  // namespace jt::tuner

@@ -61,6 +61,7 @@ json options_fingerprint(const BatchOptions& o) {
           {"qt", g.encode.qt},
           {"qc", g.encode.qc},
           {"speed", g.encode.speed},
+          {"codec", codecs::to_string(g.encode.codec)},
           {"normal_auto", g.attributes.normal_auto},
           {"texcoord_auto", g.attributes.texcoord_auto},
           {"normal_error_deg", g.attributes.normal_error_deg},

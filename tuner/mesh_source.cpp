@@ -1,5 +1,6 @@
 // The bare-mesh candidate source: the whole mesh is one QEM chain and one Draco stream.
 #include <filesystem>
+#include <stdexcept>
 
 #include "core/mesh_io.h"
 #include "tuner/candidate_source.h"
@@ -7,6 +8,13 @@
 namespace jt::tuner {
 
 namespace {
+
+// The meshopt codec writes glTF primitives; a bare mesh's files are Draco's (.drc or a Draco GLB).
+void check_codec(const codecs::EncodeOptions& options) {
+  if (options.codec == codecs::CodecChoice::Meshopt)
+    throw std::runtime_error(
+        "codec meshopt: a bare mesh is written with Draco only; meshopt takes glTF assets");
+}
 
 class MeshSource : public CandidateSource {
  public:
@@ -18,9 +26,11 @@ class MeshSource : public CandidateSource {
     return levels_;
   }
   codecs::Encoded encode(std::size_t level, const codecs::EncodeOptions& options) const override {
+    check_codec(options);
     return codecs::encode(levels_[level].mesh, options);
   }
   codecs::Encoded encode_input(const codecs::EncodeOptions& options) const override {
+    check_codec(options);
     return codecs::encode(mesh_, options);
   }
   std::size_t write(std::size_t level, const codecs::EncodeOptions& options,

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "core/file_bytes.h"
+#include "core/mesh_io.h"
 #include "tuner/asset_report.h"
 #include "tuner/report.h"
 
@@ -39,6 +41,18 @@ void score_primitives(const AssetSource& source, std::size_t level, const TuneRu
   }
 }
 
+// The input file as it came: byte for byte when it is a .glb written as a .glb; otherwise
+// serialized again with nothing replaced (a .gltf's buffers and images beside it).
+std::size_t write_input_unchanged(const AssetSource& source, const std::string& input_path,
+                                  const std::string& out) {
+  if (lower_extension(input_path) == "glb" && lower_extension(out) == "glb") {
+    const std::string bytes = read_file_bytes(input_path);
+    write_file_atomically(out, bytes);
+    return bytes.size();
+  }
+  return source.write_unchanged(out);
+}
+
 }  // namespace
 
 TuneOutput finish_tune(const TuneInput& input, const std::string& input_path, const TuneOptions& options,
@@ -67,8 +81,25 @@ TuneOutput finish_tune(const TuneInput& input, const std::string& input_path, co
     }
     if (o.asset->primitives.size() > 1) score_primitives(*asset_source, level, run, options, *o.asset);
   }
+  // Never larger than the input (unless a codec was forced): the input itself is a candidate with
+  // nothing lost (its own geometry is the reference), so a larger choice loses to it.
+  bool keep_input = false;
+  if (o.asset && options.grid.encode.codec == codecs::CodecChoice::Auto &&
+      o.asset->output_bytes > o.asset->input_bytes) {
+    keep_input = true;
+    const std::size_t chosen_bytes = o.asset->output_bytes;
+    std::vector<ImageOutcome> images =
+        kept_images(asset_source->asset(), "kept: the input is written unchanged");
+    o.asset = asset_source->describe_unchanged(run.chosen_options());
+    o.asset->images = std::move(images);
+    o.asset->kept_input = true;
+    o.asset->kept_input_reason = "the best candidate within budget (" + std::to_string(chosen_bytes) +
+                                 " bytes) is larger than the input (" + std::to_string(o.asset->input_bytes) +
+                                 " bytes): the input is written unchanged";
+  }
   if (!out.empty() && ship && r.chosen) {
-    o.written_bytes = run.write_chosen(out);
+    o.written_bytes =
+        keep_input ? write_input_unchanged(*asset_source, input_path, out) : run.write_chosen(out);
     if (o.asset) o.asset->output_bytes = o.written_bytes;
   }
   o.report["warnings"] = input_warnings(input);
