@@ -64,11 +64,14 @@ int run_encode_asset(const EncodeArgs& a, const jt::tuner::TuneInput& input,
                      const jt::tuner::AttributeRules& rules) {
   const auto start = std::chrono::steady_clock::now();
   jt::tuner::check_output_kind(input, a.out);
-  jt::tuner::AssetSource source(input.asset, rules, a.options);
+  // `encode` writes Draco: the codec choice is tune's (and lod's).
+  jt::codecs::EncodeOptions options = a.options;
+  options.codec = jt::codecs::CodecChoice::Draco;
+  jt::tuner::AssetSource source(input.asset, rules, options);
   source.build_levels({1.0}, {});
-  const jt::codecs::Encoded e = source.encode(0, a.options);
-  jt::tuner::AssetOutcome outcome = source.describe(0, a.options);
-  outcome.output_bytes = source.write(0, a.options, a.out);
+  const jt::codecs::Encoded e = source.encode(0, options);
+  jt::tuner::AssetOutcome outcome = source.describe(0, options);
+  outcome.output_bytes = source.write(0, options, a.out);
   outcome.other_bytes =
       outcome.output_bytes - std::min(outcome.output_bytes, outcome.image_bytes + outcome.geometry_bytes_out);
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

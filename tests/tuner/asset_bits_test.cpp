@@ -240,7 +240,8 @@ TEST(AssetBits, SharedAssetsScoreInvisibleAtQp16AndTuneWithinBudget) {
     EXPECT_TRUE(report["within_budget"].get<bool>()) << name;
     const jt::GltfAsset asset = jt::read_gltf_asset(path.string());
     for (const json& p : report["asset"]["primitives"]) {
-      const json& t = p["attribute_bits"]["TEXCOORD_0"];
+      // A primitive kept as read (codec "input") has no bits of the tune's.
+      const json t = p["attribute_bits"].value("TEXCOORD_0", json());
       if (t.is_null() || t["unit"] != "texels") continue;
       EXPECT_LE(t["max_error"].get<double>(), 0.5) << name;
       // One bit fewer would exceed half a texel: the fewest bits.

@@ -9,6 +9,7 @@
 
 #include "core/file_bytes.h"
 #include "core/gltf_asset.h"
+#include "core/meshopt_views.h"
 #include "support/cli_json.h"
 #include "support/gltf_test_assets.h"
 #include "support/test_support.h"
@@ -91,8 +92,22 @@ TEST(AssetCli, TuneKeepsTexturesNodesAndCamerasAndReportsTheFilesBytes) {
     const jt::GltfAsset in = jt::read_gltf_asset(a.path.string()),
                         written = jt::read_gltf_asset(out.string());
     expect_kept(in, written, a.path.string());
-    for (const auto& p : written.primitives) EXPECT_TRUE(p.draco) << a.path;
     const json& asset = r["asset"];
+    // Each tuned primitive in the codec the report names (tuner/primitive_encoding.h).
+    for (std::size_t i = 0; i < written.primitives.size(); ++i) {
+      const std::string codec = asset["primitives"][i]["codec"];
+      const jt::AssetPrimitive& p = written.primitives[i];
+      const json& prim = written.doc["meshes"][p.mesh]["primitives"][p.primitive];
+      const json& view =
+          written.doc["bufferViews"]
+                     [written.doc["accessors"][prim["attributes"]["POSITION"].get<std::size_t>()].value(
+                         "bufferView", std::size_t(0))];
+      EXPECT_EQ(p.draco, codec == "draco" || (codec == "input" && in.primitives[i].draco))
+          << a.path << " " << i;
+      if (codec == "meshopt") {
+        EXPECT_TRUE(jt::gltf::is_meshopt_view(view)) << a.path << " " << i;
+      }
+    }
     EXPECT_EQ(asset["output_bytes"].get<std::size_t>(), fs::file_size(out));
     EXPECT_EQ(asset["input_bytes"].get<std::size_t>(), fs::file_size(a.path));
     EXPECT_EQ(asset["image_bytes"].get<std::size_t>(), in.image_bytes());
@@ -266,8 +281,10 @@ namespace {
 // merged mesh's (the chosen candidate's).
 TEST(AssetCli, EachPrimitivesOwnJodIsReportedAndTheWorstNamed) {
   jt::test::TempDir dir;
+  // Draco forced: under auto this scene is written as read (no candidate is smaller), and nothing
+  // tuned has a JOD of its own.
   const json r = run_json({"tune", jt::test::two_mesh_scene(dir.path()).path.string(), "--json",
-                           "--best-effort", "--quiet", "--ratios", "1,0.5"});
+                           "--best-effort", "--quiet", "--ratios", "1,0.5", "--codec", "draco"});
   const json& asset = r["asset"];
   ASSERT_FALSE(asset["worst_primitive"].is_null());
   double worst = 1.0;
