@@ -8,7 +8,7 @@ import assert from 'node:assert/strict';
 import fs from 'node:fs';
 import os from 'node:os';
 import path from 'node:path';
-import { gltfJson, jodtune, missingWebTools, render, run, validate } from './lib.mjs';
+import { gltfJson, jodtune, missingWebTools, newErrors, render, run, validate } from './lib.mjs';
 
 const tmp = fs.mkdtempSync(path.join(os.tmpdir(), 'jodtune-meshopt-test-'));
 test.after(() => fs.rmSync(tmp, { recursive: true, force: true }));
@@ -69,4 +69,35 @@ test('jodtune reads meshopt assets and writes valid copies', async () => {
   const r = await render(path.join(tmp, 'renders-encoded'), strip, [written[1]], { views: 2 });
   for (const c of r.comparisons)
     assert.ok(c.differing_fraction <= kMaxDiffering, `${c.test} view ${c.view}: ${(100 * c.differing_fraction).toFixed(2)}% differ`);
+});
+
+// A tune that writes one primitive with each codec (make_test_assets skinned_tube_and_box: the
+// skinned tube is smaller as meshopt, the box as Draco): the file uses both extensions, adds no
+// validator error to its input's, and three.js (DRACOLoader and MeshoptDecoder) draws it as it
+// draws the input.
+test('a mixed-codec tuned file validates and renders as its input', async () => {
+  const why = missingWebTools();
+  assert.equal(why, null, why ?? '');
+  const [input] = await assets(['skinned_tube_and_box']);
+  const out = path.join(tmp, 'mixed', 'tube_and_box.glb');
+  fs.mkdirSync(path.dirname(out), { recursive: true });
+  const t = await jodtune(['tune', input, '--out', out, '--json', '--quiet', '--best-effort', '--images', 'keep',
+    '--metric', 'msdm2,fmpd', '--ratios', '1', '--qp', '16']);
+  assert.equal(t.code, 0, t.stderr);
+  const report = JSON.parse(t.stdout);
+  assert.deepEqual(report.asset.primitives.map((p) => p.codec), ['meshopt', 'draco']);
+  const doc = gltfJson(out);
+  for (const ext of ['EXT_meshopt_compression', 'KHR_draco_mesh_compression'])
+    assert.ok(doc.extensionsRequired.includes(ext), `${out} requires ${ext}`);
+  const v = await validate([input, out]);
+  const added = newErrors(v.files[0], v.files[1]);
+  assert.deepEqual(added, [], `${out}: ${JSON.stringify(added)}`);
+  const r = await render(path.join(tmp, 'renders-mixed'), input, [out], { views: 2 });
+  assert.equal(r.files[1].meshes, r.files[0].meshes, `${out} draws as many meshes`);
+  assert.equal(r.files[1].triangles, r.files[0].triangles, `${out} draws as many triangles`);
+  for (const c of r.comparisons) {
+    assert.ok(c.covered_pixels > 0 || c.view > 0, `${out} covers no pixel in view ${c.view}`);
+    assert.ok(c.differing_fraction <= kMaxDiffering,
+      `${out} view ${c.view}: ${(100 * c.differing_fraction).toFixed(2)}% of the pixels differ`);
+  }
 });
