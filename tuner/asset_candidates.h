@@ -66,7 +66,10 @@ struct AssetOutcome {
   // libraries' decoding time of the primitives written with each (their own decoders).
   std::string codec_choice = "auto";
   std::map<std::string, std::size_t> codec_counts;
+  // Until a file is written, the candidate's streams as each was decoded once after encoding; then
+  // the file's (tuner/decode_cost.h). `decode_measured_on` says which.
   double decode_seconds_draco = 0.0, decode_seconds_meshopt = 0.0;
+  std::string decode_measured_on = "the candidate's tuned primitives, each decoded once after encoding";
   // The whole input written unchanged because every candidate within budget was larger (Auto).
   bool kept_input = false;
   std::string kept_input_reason;

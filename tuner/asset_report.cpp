@@ -110,7 +110,10 @@ nlohmann::json asset_json(const AssetOutcome& o) {
                "larger than the input"
              : "forced: every tuned primitive " + o.codec_choice +
                    " where the codec takes it (codec_note says where not)"}}},
-      {"decode_seconds", {{"draco", o.decode_seconds_draco}, {"meshopt", o.decode_seconds_meshopt}}},
+      {"decode_seconds",
+       {{"draco", o.decode_seconds_draco},
+        {"meshopt", o.decode_seconds_meshopt},
+        {"measured_on", o.decode_measured_on}}},
       {"kept_input", o.kept_input},
       {"kept_input_reason", o.kept_input ? nlohmann::json(o.kept_input_reason) : nlohmann::json(nullptr)},
       {"primitives", prims}};

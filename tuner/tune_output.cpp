@@ -6,6 +6,7 @@
 #include "core/file_bytes.h"
 #include "core/mesh_io.h"
 #include "tuner/asset_report.h"
+#include "tuner/decode_cost.h"
 #include "tuner/report.h"
 
 namespace jt::tuner {
@@ -101,6 +102,17 @@ TuneOutput finish_tune(const TuneInput& input, const std::string& input_path, co
     o.written_bytes =
         keep_input ? write_input_unchanged(*asset_source, input_path, out) : run.write_chosen(out);
     if (o.asset) o.asset->output_bytes = o.written_bytes;
+  }
+  // The decoding cost of what was written, measured on the file itself.
+  if (o.asset && (o.written_bytes || keep_input)) {
+    const DecodeSeconds d = o.written_bytes ? measure_decode_seconds(read_gltf_asset(out))
+                                            : measure_decode_seconds(asset_source->asset());
+    o.asset->decode_seconds_draco = d.draco;
+    o.asset->decode_seconds_meshopt = d.meshopt;
+    o.asset->decode_measured_on = std::string(o.written_bytes ? "the written file" : "the input file") +
+                                  ": " + std::to_string(d.draco_streams) + " Draco streams, " +
+                                  std::to_string(d.meshopt_views) +
+                                  " meshopt views, the libraries' decoders, fastest of 5";
   }
   o.report["warnings"] = input_warnings(input);
   if (o.asset) {
