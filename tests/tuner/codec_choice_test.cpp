@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <memory>
 #include <nlohmann/json.hpp>
+#include <set>
 
 #include "core/file_bytes.h"
 #include "core/gltf_asset.h"
@@ -17,6 +18,9 @@
 #include "support/test_support.h"
 #include "tuner/asset_candidates.h"
 #include "tuner/asset_report.h"
+#include "tuner/candidate_grid.h"
+#include "tuner/tune.h"
+#include "tuner/tune_input.h"
 
 namespace {
 
@@ -233,6 +237,44 @@ TEST(CodecChoice, APrimitiveEncodedTighterThanTheCandidatesIsKeptAsRead) {
   EXPECT_EQ(r["asset"]["output_bytes"].get<std::size_t>(), fs::file_size(out));
   for (const json& q : r["asset"]["primitives"])
     EXPECT_LE(q["bytes_out"].get<std::size_t>(), q["bytes_in"].get<std::size_t>()) << q;
+}
+
+// Candidates whose every primitive is kept as read decode alike whatever their qp: the digest
+// (tuner/candidate_grid.h) sees one geometry, so one is scored and the rest take its judgement
+// with their own bytes.
+TEST(CodecChoice, CandidatesKeptAsReadAreScoredOnce) {
+  jt::test::TempDir dir;
+  const fs::path tight = dir.file("tight.glb");
+  const jt::test::CliResult enc =
+      jt::test::run_jodtune({"encode", jt::test::textured_grid(dir.path(), 24).path.string(), "--out",
+                             tight.string(), "--qp", "6", "--qt", "6", "--qn", "6"});
+  ASSERT_EQ(enc.exit_code, 0) << enc.err;
+  const jt::tuner::TuneInput input = jt::tuner::load_tune_input(tight.string());
+  jt::tuner::TuneOptions o;
+  o.progress = nullptr;
+  o.grid.ratios = {1};
+  o.grid.qps = {9, 11, 13};
+  o.grid.metric = jt::tuner::MetricChoice::Both;
+  o.search.mode = jt::tuner::SearchMode::Exhaustive;
+  o.images.mode = jt::tuner::ImageMode::Keep;
+  const jt::tuner::TuneRun run =
+      jt::tuner::tune(input.loaded.mesh, o, input.source(o.grid.attributes, o.grid.encode));
+  const jt::tuner::CandidateGrid& grid = *run.grid;
+  const auto& source = dynamic_cast<const jt::tuner::AssetSource&>(grid.source());
+  std::set<std::string> digests;
+  std::size_t copies = 0;
+  for (std::size_t q = 0; q < o.grid.qps.size(); ++q) {
+    jt::codecs::EncodeOptions e = o.grid.encode;
+    e.qp = o.grid.qps[q];
+    ASSERT_EQ(source.describe(0, e).primitives[0].codec, "input") << "qp " << e.qp;
+    ASSERT_TRUE(grid.evaluated({0, q}));
+    digests.insert(jt::tuner::geometry_digest(grid.encoded({0, q})));
+    const jt::tuner::CandidateRecord& r = grid.record({0, q});
+    EXPECT_EQ(r.judgement.jod, grid.record({0, 0}).judgement.jod);
+    if (q > 0) copies += r.seconds == 0.0;
+  }
+  EXPECT_EQ(digests.size(), 1u);
+  EXPECT_EQ(copies, o.grid.qps.size() - 1);
 }
 
 // When every candidate within budget makes a larger file, the input is written unchanged (a .glb
