@@ -103,7 +103,7 @@ struct CodecCli {
   void add(CLI::App& app) {
     app.add_option("--codec", codec,
                    "glTF assets: auto (per primitive the smaller of Draco and EXT_meshopt_compression, or "
-                   "its encoding as read, and never a file larger than the input), draco or meshopt "
+                   "its encoding as read; tune writes no file larger than the input), draco or meshopt "
                    "(forced; meshopt falls back to Draco where it cannot take a primitive). Bare meshes: "
                    "Draco")
         ->check(CLI::IsMember({"auto", "draco", "meshopt"}))
