@@ -154,7 +154,7 @@ codecs::Encoded AssetSource::encode_at(std::size_t level, const codecs::EncodeOp
   out.collapsed_vertices = report.dropped_unreferenced_vertices;
   out.primitives.resize(prims.size());
   for (std::size_t i = 0; i < prims.size(); ++i)
-    if (asset_->primitives[i].tuned) out.primitives[i] = prims[i].decoded();
+    if (asset_->primitives[i].tuned) out.primitives[i] = prims[i].release_decoded();
   return out;
 }
 

@@ -1,7 +1,8 @@
 // Candidates of a glTF asset: every tuned primitive is simplified on its own (lod/simplify_primitive.h,
-// its attributes kept whole) and encoded as a KHR_draco_mesh_compression stream with all its
-// attributes; the candidate is the whole asset written back (core/gltf_writer.h), so its bytes are
-// the file's bytes, images and all. The metrics see the world-space triangles of every instance of
+// its attributes kept whole) and encoded with all its attributes as a KHR_draco_mesh_compression
+// stream or EXT_meshopt_compression views, or kept as read, whichever the codec choice picks
+// (tuner/primitive_encoding.h); the candidate is the whole asset written back (core/gltf_writer.h), so its
+// bytes are the file's bytes, images and all. The metrics see the world-space triangles of every instance of
 // every tuned primitive, merged as the reader merges them, so scoring a candidate and reading the
 // written file give the same geometry.
 #pragma once

@@ -48,6 +48,18 @@ const PrimitiveGeometry& PrimitiveEncoding::decoded() const {
   return draco.decoded;
 }
 
+PrimitiveGeometry PrimitiveEncoding::release_decoded() {
+  switch (codec) {
+    case PrimitiveCodec::Meshopt:
+      return std::move(meshopt.decoded);
+    case PrimitiveCodec::Input:
+      return *input;
+    case PrimitiveCodec::Draco:
+      break;
+  }
+  return std::move(draco.decoded);
+}
+
 std::size_t PrimitiveEncoding::stream_bytes() const {
   switch (codec) {
     case PrimitiveCodec::Meshopt:

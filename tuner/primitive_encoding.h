@@ -37,6 +37,8 @@ struct PrimitiveEncoding {
 
   // What the file gives a viewer for this primitive.
   const PrimitiveGeometry& decoded() const;
+  // The same, moved out (copied for Input): for a candidate that keeps only what it draws.
+  PrimitiveGeometry release_decoded();
   // The chosen codec's stream bytes alone (the input's geometry bytes for Input).
   std::size_t stream_bytes() const;
   double encode_seconds() const;

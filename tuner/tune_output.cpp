@@ -84,8 +84,9 @@ TuneOutput finish_tune(const TuneInput& input, const std::string& input_path, co
   }
   // Never larger than the input (unless a codec was forced): the input itself is a candidate with
   // nothing lost (its own geometry is the reference), so a larger choice loses to it.
+  // (Only for a choice that is shipped: a failed search writes nothing and reports its best.)
   bool keep_input = false;
-  if (o.asset && options.grid.encode.codec == codecs::CodecChoice::Auto &&
+  if (o.asset && ship && options.grid.encode.codec == codecs::CodecChoice::Auto &&
       o.asset->output_bytes > o.asset->input_bytes) {
     keep_input = true;
     const std::size_t chosen_bytes = o.asset->output_bytes;
@@ -94,9 +95,10 @@ TuneOutput finish_tune(const TuneInput& input, const std::string& input_path, co
     o.asset = asset_source->describe_unchanged(run.chosen_options());
     o.asset->images = std::move(images);
     o.asset->kept_input = true;
-    o.asset->kept_input_reason = "the best candidate within budget (" + std::to_string(chosen_bytes) +
-                                 " bytes) is larger than the input (" + std::to_string(o.asset->input_bytes) +
-                                 " bytes): the input is written unchanged";
+    o.asset->kept_input_reason =
+        std::string(r.within_budget ? "the best candidate within budget (" : "the best-effort candidate (") +
+        std::to_string(chosen_bytes) + " bytes) is larger than the input (" +
+        std::to_string(o.asset->input_bytes) + " bytes): the input is written unchanged";
   }
   if (!out.empty() && ship && r.chosen) {
     o.written_bytes =
