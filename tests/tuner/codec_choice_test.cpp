@@ -129,6 +129,13 @@ TEST(CodecChoice, AForcedCodecIsRespected) {
   EXPECT_EQ(r["asset"]["codec"]["choice"], "meshopt");
   EXPECT_EQ(r["asset"]["codec"]["primitives"], json({{"meshopt", 2}}));
   EXPECT_FALSE(r["asset"]["kept_input"].get<bool>());
+  // The written file's decoding, timed with meshoptimizer's decoder: no Draco stream in it.
+  const json& decode = r["asset"]["decode_seconds"];
+  EXPECT_GT(decode["meshopt"].get<double>(), 0.0);
+  EXPECT_EQ(decode["draco"].get<double>(), 0.0);
+  EXPECT_EQ(decode["measured_on"].get<std::string>().rfind("the written file: 0 Draco streams", 0), 0u)
+      << decode["measured_on"];
+  for (const json& p : r["asset"]["primitives"]) EXPECT_FALSE(p["codec_bytes"]["meshopt"].is_null());
   const jt::GltfAsset written = jt::read_gltf_asset(out.string());
   for (const jt::AssetPrimitive& p : written.primitives) EXPECT_TRUE(reads_meshopt(written, p));
 }
