@@ -1,11 +1,13 @@
 // Candidates of a glTF asset: every tuned primitive is simplified on its own (lod/simplify_primitive.h,
-// its attributes kept whole) and encoded as a KHR_draco_mesh_compression stream with all its
-// attributes; the candidate is the whole asset written back (core/gltf_writer.h), so its bytes are
-// the file's bytes, images and all. The metrics see the world-space triangles of every instance of
+// its attributes kept whole) and encoded with all its attributes as a KHR_draco_mesh_compression
+// stream or EXT_meshopt_compression views, or kept as read, whichever the codec choice picks
+// (tuner/primitive_encoding.h); the candidate is the whole asset written back (core/gltf_writer.h), so its
+// bytes are the file's bytes, images and all. The metrics see the world-space triangles of every instance of
 // every tuned primitive, merged as the reader merges them, so scoring a candidate and reading the
 // written file give the same geometry.
 #pragma once
 
+#include <map>
 #include <memory>
 #include <string>
 #include <vector>
@@ -18,6 +20,7 @@
 #include "tuner/candidate_source.h"
 #include "tuner/image_outcome.h"
 #include "tuner/position_grid.h"
+#include "tuner/primitive_encoding.h"
 
 namespace jt::tuner {
 
@@ -38,6 +41,12 @@ struct PrimitiveOutcome {
   // geometric metrics: for the report only; the asset's JOD is the merged mesh's.
   std::optional<double> jod, msdm2, fmpd;
   std::size_t bytes_in = 0, bytes_out = 0;
+  // How it is written: "draco", "meshopt" or "input" (its own encoding as read; every untuned
+  // primitive), why a codec could not take it, what each option cost the file when tried (0: not
+  // tried; tuner/primitive_encoding.h), and the chosen codec's decoding time for it.
+  std::string codec = "input", codec_note;
+  std::size_t draco_bytes = 0, meshopt_bytes = 0, input_bytes = 0;
+  double decode_seconds = 0.0;
 };
 
 struct AssetOutcome {
@@ -54,6 +63,17 @@ struct AssetOutcome {
   std::optional<std::size_t> images_judged, images_encoded, keep_file_bytes;
   std::optional<double> images_seconds, images_rendered_jod;
   std::string images_note;
+  // --codec as asked ("auto", "draco", "meshopt"), how many primitives each codec writes, and the
+  // libraries' decoding time of the primitives written with each (their own decoders).
+  std::string codec_choice = "auto";
+  std::map<std::string, std::size_t> codec_counts;
+  // Until a file is written, the candidate's streams as each was decoded once after encoding; then
+  // the file's (tuner/decode_cost.h). `decode_measured_on` says which.
+  double decode_seconds_draco = 0.0, decode_seconds_meshopt = 0.0;
+  std::string decode_measured_on = "the candidate's tuned primitives, each decoded once after encoding";
+  // The whole input written unchanged because every candidate within budget was larger (Auto).
+  bool kept_input = false;
+  std::string kept_input_reason;
 };
 
 codecs::PrimitiveBits primitive_bits(const codecs::EncodeOptions& options);
@@ -103,6 +123,11 @@ class AssetSource : public CandidateSource {
   // `images`: the replacements the file is written with (image_bytes is then the output's).
   AssetOutcome describe(std::size_t level, const codecs::EncodeOptions& options,
                         const ImageReplacements& images = {}) const;
+  // The input as it came in (every primitive and image as read): what its file costs, the file
+  // written, and its description (codec "input" everywhere). `options` only names the codec choice.
+  std::size_t unchanged_bytes() const;
+  std::size_t write_unchanged(const std::string& path) const;
+  AssetOutcome describe_unchanged(const codecs::EncodeOptions& options) const;
   const GltfAsset& asset() const { return *asset_; }
   std::shared_ptr<const GltfAsset> gltf_asset() const override { return asset_; }
 
@@ -110,8 +135,12 @@ class AssetSource : public CandidateSource {
   // The geometry of primitive i at `level` (SIZE_MAX: the input).
   const PrimitiveGeometry& geometry(std::size_t i, std::size_t level) const;
   AssetReplacements uncompressed_slots(std::size_t level, std::vector<DracoReplacement>& storage) const;
-  std::vector<codecs::EncodedPrimitive> encode_all(std::size_t level,
-                                                   const codecs::EncodeOptions& options) const;
+  std::vector<PrimitiveEncoding> encode_all(std::size_t level, const codecs::EncodeOptions& options) const;
+  std::vector<PrimitiveEncoding> as_read() const;
+  AssetOutcome describe_encoded(const std::vector<PrimitiveEncoding>& prims,
+                                const codecs::EncodeOptions& options, const ImageReplacements& images) const;
+  // Primitive i's geometry at `level` is the input's own (so its encoding as read is a candidate).
+  bool is_input_geometry(std::size_t i, std::size_t level) const;
   codecs::Encoded encode_at(std::size_t level, const codecs::EncodeOptions& options) const;
 
   std::shared_ptr<const GltfAsset> asset_;

@@ -3,7 +3,10 @@
 #include <algorithm>
 #include <cmath>
 
+#include "core/file_bytes.h"
+#include "core/mesh_io.h"
 #include "tuner/asset_report.h"
+#include "tuner/decode_cost.h"
 #include "tuner/report.h"
 
 namespace jt::tuner {
@@ -39,6 +42,18 @@ void score_primitives(const AssetSource& source, std::size_t level, const TuneRu
   }
 }
 
+// The input file as it came: byte for byte when it is a .glb written as a .glb; otherwise
+// serialized again with nothing replaced (a .gltf's buffers and images beside it).
+std::size_t write_input_unchanged(const AssetSource& source, const std::string& input_path,
+                                  const std::string& out) {
+  if (lower_extension(input_path) == "glb" && lower_extension(out) == "glb") {
+    const std::string bytes = read_file_bytes(input_path);
+    write_file_atomically(out, bytes);
+    return bytes.size();
+  }
+  return source.write_unchanged(out);
+}
+
 }  // namespace
 
 TuneOutput finish_tune(const TuneInput& input, const std::string& input_path, const TuneOptions& options,
@@ -67,9 +82,39 @@ TuneOutput finish_tune(const TuneInput& input, const std::string& input_path, co
     }
     if (o.asset->primitives.size() > 1) score_primitives(*asset_source, level, run, options, *o.asset);
   }
+  // Never larger than the input (unless a codec was forced): the input itself is a candidate with
+  // nothing lost (its own geometry is the reference), so a larger choice loses to it.
+  // (Only for a choice that is shipped: a failed search writes nothing and reports its best.)
+  bool keep_input = false;
+  if (o.asset && ship && options.grid.encode.codec == codecs::CodecChoice::Auto &&
+      o.asset->output_bytes > o.asset->input_bytes) {
+    keep_input = true;
+    const std::size_t chosen_bytes = o.asset->output_bytes;
+    std::vector<ImageOutcome> images =
+        kept_images(asset_source->asset(), "kept: the input is written unchanged");
+    o.asset = asset_source->describe_unchanged(run.chosen_options());
+    o.asset->images = std::move(images);
+    o.asset->kept_input = true;
+    o.asset->kept_input_reason =
+        std::string(r.within_budget ? "the best candidate within budget (" : "the best-effort candidate (") +
+        std::to_string(chosen_bytes) + " bytes) is larger than the input (" +
+        std::to_string(o.asset->input_bytes) + " bytes): the input is written unchanged";
+  }
   if (!out.empty() && ship && r.chosen) {
-    o.written_bytes = run.write_chosen(out);
+    o.written_bytes =
+        keep_input ? write_input_unchanged(*asset_source, input_path, out) : run.write_chosen(out);
     if (o.asset) o.asset->output_bytes = o.written_bytes;
+  }
+  // The decoding cost of what was written, measured on the file itself.
+  if (o.asset && (o.written_bytes || keep_input)) {
+    const DecodeSeconds d = o.written_bytes ? measure_decode_seconds(read_gltf_asset(out))
+                                            : measure_decode_seconds(asset_source->asset());
+    o.asset->decode_seconds_draco = d.draco;
+    o.asset->decode_seconds_meshopt = d.meshopt;
+    o.asset->decode_measured_on = std::string(o.written_bytes ? "the written file" : "the input file") +
+                                  ": " + std::to_string(d.draco_streams) + " Draco streams, " +
+                                  std::to_string(d.meshopt_views) +
+                                  " meshopt views, the libraries' decoders, fastest of 5";
   }
   o.report["warnings"] = input_warnings(input);
   if (o.asset) {
