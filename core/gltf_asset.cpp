@@ -72,6 +72,7 @@ class AssetReader {
     check_textures();
     check_nodes();
     read_nodes();
+    a_.animations = read_animations(d_, a_.nodes.size());
     check_skins();
     collect_instances();
     read_primitives();

@@ -16,6 +16,7 @@
 #include <string_view>
 #include <vector>
 
+#include "core/gltf_animation.h"
 #include "core/gltf_uri.h"
 #include "core/mesh.h"
 #include "core/primitive_geometry.h"
@@ -95,6 +96,7 @@ struct GltfAsset {
   std::vector<MeshInstance> instances;  // default scene (or every root node when there is none)
   std::vector<AssetNode> nodes;         // one per doc["nodes"]
   std::vector<AssetSkin> skins;         // one per doc["skins"]
+  std::vector<AssetAnimation> animations;  // one per doc["animations"] (core/gltf_animation.h)
   std::size_t input_bytes = 0;          // the file, plus external buffers and images
   // Every external file read (buffers and images, as opened), for fingerprinting the input.
   std::vector<std::filesystem::path> external_files;

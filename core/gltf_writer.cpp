@@ -15,6 +15,7 @@
 #include <cstring>
 #include <filesystem>
 #include <limits>
+#include <map>
 
 #include "core/file_bytes.h"
 #include "core/gltf_document.h"
@@ -108,6 +109,7 @@ struct Builder {
   const AssetReplacements& replacements;
   AssetFormat format;
   json out;
+  const AnimationReplacements* animations = nullptr;
   ImagePlan images = {};  // where each output image's bytes come from
   std::vector<char> keep_accessor = {}, keep_view = {};
   bool keep_all = false;  // an unknown extension is present: nothing is compacted
@@ -163,11 +165,15 @@ struct Builder {
     });
     for (const json& s : out.value("skins", json::array()))
       if (s.contains("inverseBindMatrices")) mark_accessor(s["inverseBindMatrices"]);
-    for (const json& an : out.value("animations", json::array()))
-      for (const json& s : an.value("samplers", json::array())) {
-        if (s.contains("input")) mark_accessor(s["input"]);
-        if (s.contains("output")) mark_accessor(s["output"]);
+    const json& anims = out.value("animations", json::array());
+    for (std::size_t a = 0; a < anims.size(); ++a) {
+      const json& samplers = anims[a].value("samplers", json::array());
+      for (std::size_t i = 0; i < samplers.size(); ++i) {
+        if (animations->find(a, i)) continue;  // new accessors replace its old ones
+        if (samplers[i].contains("input")) mark_accessor(samplers[i]["input"]);
+        if (samplers[i].contains("output")) mark_accessor(samplers[i]["output"]);
       }
+    }
     for (const json& n : out.value("nodes", json::array()))
       if (n.contains("extensions") && n["extensions"].contains("EXT_mesh_gpu_instancing"))
         for (const auto& item :
@@ -423,18 +429,71 @@ struct Builder {
     });
   }
 
+  // A replaced sampler's keys: its times (one accessor per distinct list and storage) and values.
+  std::map<std::pair<bool, std::vector<float>>, std::size_t> written_times = {};
+  std::size_t animation_bytes = 0;
+  void write_sampler(json& s, const SamplerReplacement& r) {
+    if (r.times.empty() || r.components < 1 || r.components > 4 ||
+        r.values.size() != r.times.size() * std::size_t(r.components) ||
+        r.meshopt_input.has_value() != r.meshopt_output.has_value())
+      throw std::invalid_argument("serialize_asset: an animation replacement's keys and values disagree");
+    const bool meshopt = r.meshopt_input.has_value();
+    auto meshopt_view = [&](const MeshoptView& mv) {
+      json ext = {{"byteLength", mv.stream.size()},
+                  {"byteStride", mv.byte_stride},
+                  {"count", mv.count},
+                  {"mode", meshopt_mode_name(mv.mode)}};
+      if (mv.filter != MeshoptFilter::None) ext["filter"] = meshopt_filter_name(mv.filter);
+      json view = {{"byteLength", mv.decoded_bytes()}};
+      view["extensions"]["EXT_meshopt_compression"] = ext;
+      animation_bytes += mv.stream.size();
+      return add_meshopt_view(
+          std::string_view(reinterpret_cast<const char*>(mv.stream.data()), mv.stream.size()), 0, view);
+    };
+    auto float_view = [&](const std::vector<float>& v) {
+      animation_bytes += v.size() * 4;
+      return add_view(std::string_view(reinterpret_cast<const char*>(v.data()), v.size() * 4), 0,
+                      json::object());
+    };
+    const auto key = std::make_pair(meshopt, r.times);
+    auto at = written_times.find(key);
+    if (at == written_times.end()) {
+      VertexAttribute shape;
+      shape.components = 1;
+      shape.values = r.times;
+      const std::size_t input = new_accessor(shape, r.times.size(), true);
+      accessors[input]["bufferView"] = meshopt ? meshopt_view(*r.meshopt_input) : float_view(r.times);
+      at = written_times.emplace(key, input).first;
+    }
+    s["input"] = at->second;
+    VertexAttribute shape;
+    shape.components = r.components;
+    shape.component_type = meshopt ? r.output_type : ComponentType::Float;
+    shape.normalized = meshopt && r.output_normalized;
+    const std::size_t output = new_accessor(shape, r.times.size(), false);
+    accessors[output]["bufferView"] = meshopt ? meshopt_view(*r.meshopt_output) : float_view(r.values);
+    s["output"] = output;
+  }
+
   void remap_rest() {
     for_each_metadata_view(out, [&](json& v) { remap_view(v); });
     if (out.contains("skins"))
       for (json& s : out["skins"])
         if (s.contains("inverseBindMatrices")) remap_accessor(s["inverseBindMatrices"]);
     if (out.contains("animations"))
-      for (json& an : out["animations"])
-        if (an.contains("samplers"))
-          for (json& s : an["samplers"]) {
-            if (s.contains("input")) remap_accessor(s["input"]);
-            if (s.contains("output")) remap_accessor(s["output"]);
+      for (std::size_t a = 0; a < out["animations"].size(); ++a) {
+        json& an = out["animations"][a];
+        if (!an.contains("samplers")) continue;
+        for (std::size_t i = 0; i < an["samplers"].size(); ++i) {
+          json& s = an["samplers"][i];
+          if (const SamplerReplacement* r = animations->find(a, i)) {
+            write_sampler(s, *r);
+            continue;
           }
+          if (s.contains("input")) remap_accessor(s["input"]);
+          if (s.contains("output")) remap_accessor(s["output"]);
+        }
+      }
     if (out.contains("nodes"))
       for (json& n : out["nodes"])
         if (n.contains("extensions") && n["extensions"].contains("EXT_mesh_gpu_instancing") &&
@@ -592,10 +651,11 @@ namespace {
 // The document with its replacements laid out: out (JSON), the buffer (or just its size).
 Builder build(const GltfAsset& asset, const AssetReplacements& replacements, AssetFormat format,
               bool sizes_only, const std::string& stem, const ImageReplacements& images,
+              const AnimationReplacements& animations,
               std::vector<std::pair<std::string, std::string>>& external) {
   if (replacements.size() != asset.primitives.size())
     throw std::invalid_argument("serialize_asset: one replacement slot per primitive is needed");
-  Builder b{asset, replacements, format, asset.doc};
+  Builder b{asset, replacements, format, asset.doc, &animations};
   b.images = plan_image_replacements(b.out, asset.images, images);
   b.sizes_only = sizes_only;
   b.keep_all = !unknown_extensions(asset.doc).empty();
@@ -629,11 +689,13 @@ std::size_t padded4(std::size_t n) { return (n + 3) / 4 * 4; }
 }  // namespace
 
 AssetFiles serialize_asset(const GltfAsset& asset, const AssetReplacements& replacements, AssetFormat format,
-                           const std::string& stem, const ImageReplacements& images) {
+                           const std::string& stem, const ImageReplacements& images,
+                           const AnimationReplacements& animations) {
   std::vector<std::pair<std::string, std::string>> external;
-  Builder b = build(asset, replacements, format, false, stem, images, external);
+  Builder b = build(asset, replacements, format, false, stem, images, animations, external);
   AssetFiles files;
   files.geometry_bytes = b.geometry_bytes;
+  files.animation_bytes = b.animation_bytes;
   if (format == AssetFormat::Glb) {
     if (b.bin_size) b.out["buffers"] = buffers_entry(b.bin_size, "", b.fallback_size);
     files.files.emplace_back(stem + ".glb", glb_container(b.out.dump(), b.bin));
@@ -649,9 +711,10 @@ AssetFiles serialize_asset(const GltfAsset& asset, const AssetReplacements& repl
 }
 
 std::size_t serialized_size(const GltfAsset& asset, const AssetReplacements& replacements, AssetFormat format,
-                            const std::string& stem, const ImageReplacements& images) {
+                            const std::string& stem, const ImageReplacements& images,
+                            const AnimationReplacements& animations) {
   std::vector<std::pair<std::string, std::string>> external;
-  Builder b = build(asset, replacements, format, true, stem, images, external);
+  Builder b = build(asset, replacements, format, true, stem, images, animations, external);
   if (format == AssetFormat::Glb) {
     if (b.bin_size) b.out["buffers"] = buffers_entry(b.bin_size, "", b.fallback_size);
     return 12 + 8 + padded4(b.out.dump().size()) + (b.bin_size ? 8 + padded4(b.bin_size) : 0);
@@ -664,10 +727,11 @@ std::size_t serialized_size(const GltfAsset& asset, const AssetReplacements& rep
 }
 
 std::size_t write_asset(const GltfAsset& asset, const AssetReplacements& replacements,
-                        const std::string& path, const ImageReplacements& images) {
+                        const std::string& path, const ImageReplacements& images,
+                        const AnimationReplacements& animations) {
   const std::filesystem::path target(path);
-  const AssetFiles files =
-      serialize_asset(asset, replacements, asset_format_for(path), target.stem().string(), images);
+  const AssetFiles files = serialize_asset(asset, replacements, asset_format_for(path), target.stem().string(),
+                                           images, animations);
   const std::filesystem::path folder = target.parent_path();
   std::vector<std::filesystem::path> written;
   try {

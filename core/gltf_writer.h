@@ -5,7 +5,8 @@
 // an extension the writer does not know is present (it may refer to them: see writer_warnings).
 // A .gltf's files all lie inside its folder, named from the input's URIs without any leading "..",
 // their URIs percent-encoded. Images may be replaced too (ImageReplacements): PNG and JPEG in place,
-// WebP and AVIF through the EXT_texture_webp / EXT_texture_avif texture extensions.
+// WebP and AVIF through the EXT_texture_webp / EXT_texture_avif texture extensions. Animation
+// samplers may be replaced (AnimationReplacements, core/gltf_animation_replacement.h).
 // Specification: glTF 2.0 (§3.6 buffers/accessors, §3.8 URIs, §4.4 GLB), EXT_structural_metadata
 // (property tables name buffer views), KHR_draco_mesh_compression (accessors keep count,
 // componentType, type and POSITION min/max, and have no bufferView), EXT_meshopt_compression
@@ -20,6 +21,7 @@
 #include <vector>
 
 #include "core/draco_primitive.h"
+#include "core/gltf_animation_replacement.h"
 #include "core/gltf_asset.h"
 #include "core/gltf_image_replacement.h"
 #include "core/meshopt_views.h"
@@ -50,13 +52,16 @@ struct AssetFiles {
   std::vector<std::pair<std::string, std::string>> files;
   std::size_t total_bytes() const;
   std::size_t geometry_bytes = 0;  // bytes of the Draco or meshopt streams written for replaced primitives
+  std::size_t animation_bytes = 0;  // bytes written for replaced animation samplers (floats or streams)
 };
 AssetFiles serialize_asset(const GltfAsset& asset, const AssetReplacements& replacements, AssetFormat format,
-                           const std::string& stem, const ImageReplacements& images = {});
+                           const std::string& stem, const ImageReplacements& images = {},
+                           const AnimationReplacements& animations = {});
 
 // serialize_asset(...).total_bytes() without copying the buffer's bytes (for sizing candidates).
 std::size_t serialized_size(const GltfAsset& asset, const AssetReplacements& replacements, AssetFormat format,
-                            const std::string& stem, const ImageReplacements& images = {});
+                            const std::string& stem, const ImageReplacements& images = {},
+                            const AnimationReplacements& animations = {});
 
 // One line each, naming the asset, about what the written file keeps and why (an extension the
 // writer does not know stops compaction). Empty when there is nothing to say.
@@ -65,6 +70,7 @@ std::vector<std::string> writer_warnings(const GltfAsset& asset);
 // Writes next to `path` (each file through a temporary name and a rename; on failure nothing new is
 // left behind). Returns the bytes written, all files together.
 std::size_t write_asset(const GltfAsset& asset, const AssetReplacements& replacements,
-                        const std::string& path, const ImageReplacements& images = {});
+                        const std::string& path, const ImageReplacements& images = {},
+                        const AnimationReplacements& animations = {});
 
 }  // namespace jt

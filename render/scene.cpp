@@ -355,6 +355,11 @@ std::shared_ptr<const MaterialSet> default_materials() {
 
 Scene build_scene(const GltfAsset& asset, const GeometryOf& geometry_of,
                   std::shared_ptr<const MaterialSet> materials) {
+  return build_scene(asset, geometry_of, std::move(materials), nullptr);
+}
+
+Scene build_scene(const GltfAsset& asset, const GeometryOf& geometry_of, std::shared_ptr<const MaterialSet> materials,
+                  const std::vector<Eigen::Matrix4d>* node_worlds) {
   Scene s;
   s.materials = std::move(materials);
   TriangleList list;
@@ -396,11 +401,14 @@ Scene build_scene(const GltfAsset& asset, const GeometryOf& geometry_of,
       if (inst.skin) {
         // Skinned at the rest pose into world space (the skinned node's own transform ignored, a GPU
         // instance's TRS applied after), as glTF and three.js draw it.
-        if (pose.joints.empty()) pose = rest_pose(asset);
+        if (pose.joints.empty()) pose = node_worlds ? skin_pose(asset, *node_worlds) : rest_pose(asset);
         skinned = skin_geometry(*g, pose.joints[*inst.skin], inst.instance, label);
         append_primitive(s, list, skinned, Eigen::Matrix4d::Identity(), std::uint32_t(mat), label);
       } else {
-        append_primitive(s, list, *g, inst.world, std::uint32_t(mat), label);
+        // Posed, the node's world at the pose times its GPU instance's TRS (inst.world at rest).
+        const bool posed = node_worlds && inst.node < node_worlds->size();
+        append_primitive(s, list, *g, posed ? Eigen::Matrix4d((*node_worlds)[inst.node] * inst.instance) : inst.world,
+                         std::uint32_t(mat), label);
       }
     }
   }

@@ -7,7 +7,8 @@
 // nothing animates it:
 //  - each mesh instance of the default scene: a node's mesh, once per EXT_mesh_gpu_instancing
 //    instance; skinned ones skinned at the rest pose (the nodes' stored TRS) into world space,
-//    ignoring the skinned node's own transform (core/gltf_skin.h).
+//    ignoring the skinned node's own transform (core/gltf_skin.h), or at a given pose (node worlds
+//    from an animation at a time: skinned and rigid nodes alike).
 //  - tuned primitives with the candidate's geometry; every other triangle primitive (morph
 //    targets, unknown primitive extensions, attributes the tuner cannot carry) as read
 //    (core/gltf_drawable.h), morph targets applied with the node's or mesh's default `weights`.
@@ -128,6 +129,11 @@ Scene build_scene(const GltfAsset& asset, const GeometryOf& geometry_of);
 Scene build_scene(const GltfAsset& asset, const GeometryOf& geometry_of,
                   std::shared_ptr<const MaterialSet> materials);
 Scene build_scene(const GltfAsset& asset);  // the geometry as read
+// The same at a pose: `node_worlds` (one per asset.nodes, e.g. node_world_transforms of
+// animated_locals, core/gltf_animation.h) place every instance (its node's world times its GPU
+// instance's TRS) and every skin's joints; nullptr is the rest pose. Morph weights stay the defaults.
+Scene build_scene(const GltfAsset& asset, const GeometryOf& geometry_of, std::shared_ptr<const MaterialSet> materials,
+                  const std::vector<Eigen::Matrix4d>* node_worlds);
 // A bare mesh with the default grey material; per-corner normals when it has them, otherwise flat
 // shading, as glTF draws a primitive without NORMAL (jodtune's GLB of such a mesh has none, so
 // that is how what it ships looks); COLOR_0 from Mesh::colors; texture coordinates are not used (there is no
