@@ -8,6 +8,7 @@
 #include "cli/tune_cli.h"
 #include "core/file_bytes.h"
 #include "core/mesh_io.h"
+#include "tuner/animation_report.h"
 #include "tuner/asset_report.h"
 #include "tuner/html_report.h"
 #include "tuner/report.h"
@@ -57,8 +58,10 @@ TuneOutcome tune_and_write(const TuneArgs& a, bool show_progress) {
   if (!a.report.empty()) jt::write_file_atomically(a.report, report.dump(2) + "\n");
   if (!a.csv.empty()) jt::write_file_atomically(a.csv, candidates_csv(r.candidates));
   if (!a.html.empty()) jt::write_file_atomically(a.html, tune_html(input, a.mesh, run, output));
-  return {report, tune_summary(facts, options, r) + (asset ? asset_summary(*asset) : std::string()),
-          r.within_budget};
+  std::string summary = tune_summary(facts, options, r) + (asset ? asset_summary(*asset) : std::string());
+  if (const auto* source = dynamic_cast<const AssetSource*>(&run.grid->source()))
+    summary += animation_summary(animation_result(r, source->asset(), options));
+  return {report, summary, r.within_budget};
 }
 
 int run_tune(const TuneArgs& a) {

@@ -279,6 +279,25 @@ struct ImagesCli {
   }
 };
 
+// What tune does to a glTF asset's animations: --animations.
+struct AnimationsCli {
+  std::string mode = to_string(AnimationSearchOptions{}.mode);
+
+  void add(CLI::App& app) {
+    app.add_option("--animations", mode,
+                   "glTF assets: auto (drop keys and quantize animation samplers along a tolerance ladder, "
+                   "judged by the rendered JOD of the whole asset at chosen animation times) or keep (every "
+                   "animation byte for byte as read)")
+        ->check(CLI::IsMember({"auto", "keep"}))
+        ->capture_default_str();
+  }
+  AnimationSearchOptions options() const {
+    AnimationSearchOptions o;
+    o.mode = parse_animation_mode(mode);
+    return o;
+  }
+};
+
 // Every option that shapes one tuning run (the grid, the viewing geometry, the search and the
 // appearance metric), registered and converted in one place so `tune`, `tune-all` and the Python
 // module accept exactly the same flags with the same checks.
@@ -289,6 +308,7 @@ struct TuneRunCli {
   AppearanceCli appearance;
   RenderedCli rendered;
   ImagesCli images;
+  AnimationsCli animations;
 
   void add(CLI::App& app) {
     search.add(app);
@@ -297,6 +317,7 @@ struct TuneRunCli {
     appearance.add(app, "accept only appearance error <= X as well as the JOD budget");
     rendered.add(app);
     images.add(app);
+    animations.add(app);
   }
   TuneOptions options() const {
     TuneOptions o;
@@ -316,6 +337,7 @@ struct TuneRunCli {
     o.search = search.options();
     o.search.appearance_threshold = appearance.threshold;
     o.images = images.options();
+    o.animations = animations.options();
     return o;
   }
 };

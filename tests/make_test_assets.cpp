@@ -12,6 +12,7 @@
 #include "codecs/image_candidates.h"
 #include "core/gltf_asset.h"
 #include "core/gltf_writer.h"
+#include "support/animated_test_assets.h"
 #include "support/gltf_test_assets.h"
 #include "support/meshopt_test_assets.h"
 
@@ -64,6 +65,7 @@ const std::map<std::string, Writer>& writers() {
       {"avif_textured", recoded("avif_textured.glb", jt::codecs::ImageEncoder::Avif, false)},
       {"meshopt_grid", jt::test::meshopt_grid},
       {"meshopt_skinned_strip", jt::test::meshopt_skinned_strip},
+      {"animated_tube", jt::test::animated_tube},
   };
   return w;
 }

@@ -173,18 +173,19 @@ std::size_t AssetSource::write(std::size_t level, const codecs::EncodeOptions& o
 }
 
 std::size_t AssetSource::write(std::size_t level, const codecs::EncodeOptions& options,
-                               const std::string& path, const ImageReplacements& images) const {
+                               const std::string& path, const ImageReplacements& images,
+                               const AnimationReplacements& animations) const {
   const std::vector<codecs::EncodedPrimitive> prims = encode_all(level, options);
   std::vector<DracoReplacement> replacements;
-  return write_asset(*asset_, draco_slots(*asset_, prims, replacements), path, images);
+  return write_asset(*asset_, draco_slots(*asset_, prims, replacements), path, images, animations);
 }
 
 std::size_t AssetSource::glb_bytes(std::size_t level, const codecs::EncodeOptions& options,
-                                   const ImageReplacements& images) const {
+                                   const ImageReplacements& images, const AnimationReplacements& animations) const {
   const std::vector<codecs::EncodedPrimitive> prims = encode_all(level, options);
   std::vector<DracoReplacement> replacements;
   return serialized_size(*asset_, draco_slots(*asset_, prims, replacements), AssetFormat::Glb, "candidate",
-                         images);
+                         images, animations);
 }
 
 std::size_t AssetSource::write_uncompressed(std::size_t level, const std::string& path) const {

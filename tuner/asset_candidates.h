@@ -75,12 +75,13 @@ class AssetSource : public CandidateSource {
   codecs::Encoded encode_input(const codecs::EncodeOptions& options) const override;
   std::size_t write(std::size_t level, const codecs::EncodeOptions& options,
                     const std::string& path) const override;
-  // The same with some images replaced (tuner/image_search.h chooses them).
+  // The same with some images replaced (tuner/image_search.h chooses them), and some animation
+  // samplers (tuner/animation_search.h).
   std::size_t write(std::size_t level, const codecs::EncodeOptions& options, const std::string& path,
-                    const ImageReplacements& images) const;
+                    const ImageReplacements& images, const AnimationReplacements& animations = {}) const;
   // The GLB bytes of that file, without writing it.
-  std::size_t glb_bytes(std::size_t level, const codecs::EncodeOptions& options,
-                        const ImageReplacements& images) const;
+  std::size_t glb_bytes(std::size_t level, const codecs::EncodeOptions& options, const ImageReplacements& images,
+                        const AnimationReplacements& animations = {}) const;
   std::size_t uncompressed_bytes() const override;
   std::size_t uncompressed_geometry_bytes() const override;
 

@@ -141,9 +141,18 @@ TuneRun tune(const Mesh& mesh, const TuneOptions& options, std::unique_ptr<Candi
     out.timings.images = seconds_since(images_start);
   }
 
+  if (out.chosen && out.within_budget && asset_source && options.animations.mode == AnimationMode::Auto &&
+      !asset_source->asset().animations.empty()) {
+    const auto animations_start = std::chrono::steady_clock::now();
+    out.animations = search_animations(grid, *asset_source, out.candidate_index[*out.chosen],
+                                       out.images ? &*out.images : nullptr, options.search, options.animations);
+    out.timings.animations = seconds_since(animations_start);
+  }
+
   if (out.chosen) {
     std::size_t chosen_bytes = out.candidates[*out.chosen].bytes;
     if (out.images && out.images->any_replaced()) chosen_bytes = out.images->file_bytes;
+    if (out.animations && out.animations->chosen) chosen_bytes = out.animations->file_bytes;
     const std::size_t chosen_geometry = out.candidates[*out.chosen].drc_bytes;
     for (Baseline& b : out.baselines) {
       b.saved_bytes = static_cast<long long>(b.bytes) - static_cast<long long>(chosen_bytes);
@@ -173,10 +182,13 @@ codecs::EncodeOptions TuneRun::chosen_options() const {
 std::size_t TuneRun::write_chosen(const std::string& path) const {
   if (!result.chosen || !grid) throw std::runtime_error(path + ": no candidate to write");
   const GridIndex& c = result.candidate_index[*result.chosen];
-  if (result.images && result.images->any_replaced()) {
+  const bool images = result.images && result.images->any_replaced();
+  const bool animations = result.animations && result.animations->chosen;
+  if (images || animations) {
     const auto* asset_source = dynamic_cast<const AssetSource*>(&grid->source());
-    if (!asset_source) throw std::logic_error("image replacements for a source that is not an asset");
-    return asset_source->write(c.level, chosen_options(), path, result.images->slots());
+    if (!asset_source) throw std::logic_error("image or animation replacements for a source that is not an asset");
+    return asset_source->write(c.level, chosen_options(), path, images ? result.images->slots() : ImageReplacements{},
+                               result.animations ? result.animations->slots() : AnimationReplacements{});
   }
   return grid->write(c, path);
 }

@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "tuner/animation_search.h"
 #include "tuner/candidate_grid.h"
 #include "tuner/image_search.h"
 #include "tuner/search.h"
@@ -27,6 +28,8 @@ struct TuneOptions {
   bool check_rendered = false;
   // glTF assets: keep the images, or search them with the geometry under the rendered JOD.
   ImageSearchOptions images;
+  // glTF assets: keep the animations, or search their tolerance ladder after the images.
+  AnimationSearchOptions animations;
   // Called after every scoring round with (candidates scored so far, grid size).
   std::function<void(std::size_t, std::size_t)> progress;
 };
@@ -55,6 +58,7 @@ struct Baseline {
 
 struct TuneTimings {
   double levels = 0, encode = 0, reference = 0, scoring = 0, baselines = 0, images = 0, total = 0;
+  double animations = 0;
 };
 
 struct TuneResult {
@@ -77,6 +81,9 @@ struct TuneResult {
   // glTF assets under --images auto: what the image search chose. `chosen` is then its geometry,
   // and the baselines' savings are against its file.
   std::optional<ImageSearchResult> images;
+  // glTF assets with animations under --animations auto: what the animation search chose (the
+  // baselines' savings are then against its file).
+  std::optional<AnimationSearchResult> animations;
 };
 
 // The grid stays alive so the chosen candidate can be written.

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "tuner/animation_report.h"
 #include "tuner/asset_report.h"
 #include "tuner/report.h"
 
@@ -76,6 +77,7 @@ TuneOutput finish_tune(const TuneInput& input, const std::string& input_path, co
     AssetOutcome& a = *o.asset;
     a.other_bytes = a.output_bytes - std::min(a.output_bytes, a.image_bytes + a.geometry_bytes_out);
     o.report["asset"] = asset_json(a);
+    add_animation_report(o.report["asset"], animation_result(r, asset_source->asset(), options));
   }
   return o;
 }

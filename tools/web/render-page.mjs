@@ -96,14 +96,26 @@ function dispose(root) {
 }
 
 // url: where the page server serves the file. frame: the reference's framing, or null to frame
-// on this file. Resolves to stats, world bounding box, the framing used and per-view images.
-window.renderModel = async function renderModel(url, frame, size, views) {
+// on this file. time: null, or seconds into the first animation to pose the model at. Resolves to
+// stats, world bounding box, the framing used, the animation's track count and per-view images.
+window.renderModel = async function renderModel(url, frame, size, views, time) {
   setup(size);
   const gltf = await loader.loadAsync(url);
   const root = gltf.scene || (gltf.scenes && gltf.scenes[0]);
   if (!root) throw new Error(`${url}: no scene`);
   const scene = new THREE.Scene();
   scene.add(root);
+  let tracks = 0;
+  if (time !== null && time !== undefined && gltf.animations.length) {
+    const mixer = new THREE.AnimationMixer(root);
+    // Played once and held at its end, so the clip's last time shows its last pose, not its first.
+    const action = mixer.clipAction(gltf.animations[0]);
+    action.setLoop(THREE.LoopOnce, 1);
+    action.clampWhenFinished = true;
+    action.play();
+    mixer.setTime(time);
+    tracks = gltf.animations[0].tracks.length;
+  }
   scene.updateMatrixWorld(true);
   const box = new THREE.Box3().setFromObject(root, true);
   const info = stats(root);
@@ -149,6 +161,7 @@ window.renderModel = async function renderModel(url, frame, size, views) {
   renderer.renderLists.dispose();
   return {
     ...info,
+    animation_tracks: tracks,
     bbox: box.isEmpty() ? null : { min: box.min.toArray(), max: box.max.toArray() },
     frame,
     images,

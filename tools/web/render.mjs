@@ -1,13 +1,14 @@
 #!/usr/bin/env node
 // Usage: node tools/web/render.mjs --out-dir DIR [--size 512] [--views 2] [--tolerance 32]
-//                                  [--time-limit 120] REF [TEST...]
+//                                  [--time-limit 120] [--anim-time T] REF [TEST...]
 // Renders REF and every TEST with three.js in headless Chromium (Debian's /usr/bin/chromium),
 // the camera framed on REF and reused unchanged for each TEST, writes DIR/<name>_view<k>.png and
 // prints one JSON object:
-//   {"files":[{"file","meshes","textured_meshes","triangles","bbox","views":[png...]}],
+//   {"files":[{"file","meshes","textured_meshes","triangles","animation_tracks","bbox","views":[png...]}],
 //    "comparisons":[{"ref","test","view","covered_pixels","differing_pixels","differing_fraction"}]}
 // A covered pixel is one drawn on in REF or TEST; it differs when any RGB channel differs by more
-// than --tolerance (0..255). A page error, console error, failed load, HTTP error or any request
+// than --tolerance (0..255). --anim-time T (seconds) poses every file at time T of its first
+// animation (three's AnimationMixer) before framing and rendering. A page error, console error, failed load, HTTP error or any request
 // not to 127.0.0.1 makes it exit 1 with one line on stderr; 2 on a usage error.
 import fs from 'node:fs';
 import fsp from 'node:fs/promises';
@@ -40,13 +41,17 @@ function killChromium(state) {
 }
 
 function parseArgs(argv) {
-  const opts = { size: 512, views: 2, tolerance: 32, timeLimit: 120, outDir: null, files: [] };
+  const opts = { size: 512, views: 2, tolerance: 32, timeLimit: 120, outDir: null, files: [], animTime: null };
   const ints = { '--size': ['size', 16, 4096], '--views': ['views', 1, 6], '--tolerance': ['tolerance', 0, 255], '--time-limit': ['timeLimit', 1, 3600] };
   for (let i = 0; i < argv.length; i++) {
     const a = argv[i];
     if (a === '--out-dir') {
       if (i + 1 >= argv.length) throw new Error('--out-dir needs a value');
       opts.outDir = argv[++i];
+    } else if (a === '--anim-time') {
+      const v = argv[++i];
+      if (v === undefined || !Number.isFinite(+v) || +v < 0) throw new Error('--anim-time needs a time >= 0 in seconds');
+      opts.animTime = +v;
     } else if (a in ints) {
       const [key, lo, hi] = ints[a];
       const v = argv[++i];
@@ -217,7 +222,7 @@ async function run(opts, state) {
     const url = `/asset/${i}/${encodeURIComponent(path.basename(file))}`;
     let r;
     try {
-      r = await page.evaluate((u, fr, size, views) => window.renderModel(u, fr, size, views), url, frame, opts.size, opts.views);
+      r = await page.evaluate((u, fr, size, views, t) => window.renderModel(u, fr, size, views, t), url, frame, opts.size, opts.views, opts.animTime);
     } catch (e) {
       check();
       throw new Failure(`${file}: ${oneLine(e.message)}`);
@@ -232,7 +237,7 @@ async function run(opts, state) {
       views.push(png);
       pixels[i].push(Buffer.from(r.images[k].pixels, 'base64'));
     }
-    files.push({ file, meshes: r.meshes, textured_meshes: r.textured_meshes, triangles: r.triangles, bbox: r.bbox, views });
+    files.push({ file, meshes: r.meshes, textured_meshes: r.textured_meshes, triangles: r.triangles, animation_tracks: r.animation_tracks, bbox: r.bbox, views });
   }
 
   const comparisons = [];
