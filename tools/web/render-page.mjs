@@ -107,7 +107,15 @@ window.renderModel = async function renderModel(url, frame, size, views, time) {
   scene.add(root);
   let tracks = 0;
   if (time !== null && time !== undefined && gltf.animations.length) {
-    const mixer = new THREE.AnimationMixer(root);
+    // A skin's joints need not be in any scene (BrainStem's are not): such parentless nodes join
+    // the scene (identity, so their worlds stay), where the mixer finds them and the scene's matrix
+    // update reaches them.
+    const nodes = gltf.parser.json.nodes || [];
+    for (let i = 0; i < nodes.length; i++) {
+      const node = await gltf.parser.getDependency('node', i);
+      if (node && !node.parent) scene.add(node);
+    }
+    const mixer = new THREE.AnimationMixer(scene);
     // Played once and held at its end, so the clip's last time shows its last pose, not its first.
     const action = mixer.clipAction(gltf.animations[0]);
     action.setLoop(THREE.LoopOnce, 1);
