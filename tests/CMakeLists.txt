@@ -45,7 +45,7 @@ endif()
 add_executable(make_test_assets make_test_assets.cpp)
 target_link_libraries(make_test_assets PRIVATE jodtune_test_support)
 find_program(NODE node)
-foreach(web_test shared_assets jodtune_assets html_report render_agreement image_formats meshopt_assets tuned_jod)
+foreach(web_test shared_assets jodtune_assets html_report render_agreement image_formats meshopt_assets tuned_jod animations)
   if(NODE)
     add_test(NAME web_${web_test}
       COMMAND ${NODE} --test ${CMAKE_CURRENT_SOURCE_DIR}/web/${web_test}.test.mjs

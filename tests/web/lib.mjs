@@ -91,7 +91,7 @@ export function runValidate(files) {
 
 function renderArgs(outDir, ref, tests, opts = {}) {
   const args = [path.join(webTools, 'render.mjs'), '--out-dir', outDir];
-  for (const [key, flag] of [['size', '--size'], ['views', '--views'], ['tolerance', '--tolerance'], ['timeLimit', '--time-limit']]) {
+  for (const [key, flag] of [['size', '--size'], ['views', '--views'], ['tolerance', '--tolerance'], ['timeLimit', '--time-limit'], ['animTime', '--anim-time']]) {
     if (opts[key] !== undefined) args.push(flag, String(opts[key]));
   }
   return [...args, ref, ...tests];
@@ -103,7 +103,7 @@ export function runRender(outDir, ref, tests = [], opts = {}) {
 }
 
 // The render report ({files, comparisons}); throws with render.mjs's reason when it fails.
-// opts: size, views, tolerance, timeLimit (seconds).
+// opts: size, views, tolerance, timeLimit (seconds), animTime (seconds into the first animation).
 export async function render(outDir, ref, tests = [], opts = {}) {
   const r = await runRender(outDir, ref, tests, opts);
   if (r.code !== 0) throw new Error(`render.mjs exited ${r.code}: ${r.stderr.trim()}`);
