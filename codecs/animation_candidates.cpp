@@ -31,7 +31,8 @@ AnimationReplacements AnimationCandidate::slots() const {
   AnimationReplacements r;
   for (const auto& animation : samplers) {
     r.by_animation.emplace_back();
-    for (const SamplerReplacement& s : animation) r.by_animation.back().push_back(s.times.empty() ? nullptr : &s);
+    for (const SamplerReplacement& s : animation)
+      r.by_animation.back().push_back(s.times.empty() ? nullptr : &s);
   }
   return r;
 }
@@ -52,7 +53,8 @@ std::vector<float> filter_round_trip(const std::vector<float>& values, Animation
     std::vector<float> unit(values);
     for (std::size_t i = 0; i < count; ++i) {
       float* q = &unit[4 * i];
-      const double len = std::sqrt(double(q[0]) * q[0] + double(q[1]) * q[1] + double(q[2]) * q[2] + double(q[3]) * q[3]);
+      const double len =
+          std::sqrt(double(q[0]) * q[0] + double(q[1]) * q[1] + double(q[2]) * q[2] + double(q[3]) * q[3]);
       for (int k = 0; k < 4; ++k) q[k] = len > 0 ? float(q[k] / len) : (k == 3 ? 1.0f : 0.0f);
     }
     std::vector<std::int16_t> encoded(count * 4);
@@ -72,7 +74,8 @@ std::vector<float> filter_round_trip(const std::vector<float>& values, Animation
   return out;
 }
 
-double key_error(AnimationPath path, const std::vector<float>& a, const std::vector<float>& b, int components) {
+double key_error(AnimationPath path, const std::vector<float>& a, const std::vector<float>& b,
+                 int components) {
   double worst = 0;
   for (std::size_t i = 0; i + components <= a.size(); i += components)
     worst = std::max(worst, value_error(path, &a[i], &b[i], components));
@@ -105,7 +108,8 @@ SamplerResult reduce_sampler(const GltfAsset& asset, const AssetAnimation& anima
     return r.outcome.reason = "morph target weights are kept (the renderer does not animate them)", r;
   if (s.interpolation == Interpolation::CubicSpline) return r.outcome.reason = "CUBICSPLINE is kept", r;
   if (s.times.empty()) return r.outcome.reason = "no keys read", r;
-  double bound = path == AnimationPath::Rotation ? tolerance.rotation_degrees * M_PI / 180.0 : tolerance.scale;
+  double bound =
+      path == AnimationPath::Rotation ? tolerance.rotation_degrees * M_PI / 180.0 : tolerance.scale;
   if (path == AnimationPath::Translation) {
     bool on_node = false;
     for (const AnimationChannel& c : animation.channels)
@@ -138,8 +142,8 @@ SamplerResult reduce_sampler(const GltfAsset& asset, const AssetAnimation& anima
     for (std::size_t k : reduced.kept)
       original_kept.insert(original_kept.end(), s.values.begin() + k * s.components,
                            s.values.begin() + (k + 1) * s.components);
-    const MeshoptSampler m = encode_meshopt_sampler(reduced.times, original_kept, s.components,
-                                                    animation_path_name(path), bits);
+    const MeshoptSampler m =
+        encode_meshopt_sampler(reduced.times, original_kept, s.components, animation_path_name(path), bits);
     out.values = m.decoded_output;  // exactly what the views decode to
     out.meshopt_input = m.input;
     out.meshopt_output = m.output;
@@ -201,11 +205,12 @@ AnimationCandidate animation_candidate(const GltfAsset& asset, const AnimationTo
         r.values.insert(r.values.end(), value.begin(), value.end());
         if (r.meshopt_input) {
           const AnimationSampler& original = animation.samplers[s];
-          std::vector<float> kept_value(original.values.begin(), original.values.begin() + original.components);
+          std::vector<float> kept_value(original.values.begin(),
+                                        original.values.begin() + original.components);
           kept_value.insert(kept_value.end(), kept_value.begin(), kept_value.end());
-          const MeshoptSampler m = encode_meshopt_sampler(r.times, kept_value, r.components,
-                                                          animation_path_name(*original.path),
-                                                          out.outcomes.back()[s].bits);
+          const MeshoptSampler m =
+              encode_meshopt_sampler(r.times, kept_value, r.components, animation_path_name(*original.path),
+                                     out.outcomes.back()[s].bits);
           r.values = m.decoded_output;
           r.meshopt_input = m.input;
           r.meshopt_output = m.output;

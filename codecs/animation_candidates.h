@@ -44,10 +44,10 @@ std::vector<AnimationTolerance> animation_ladder(double size, int levels = 8);
 struct SamplerOutcome {
   std::size_t keys_in = 0, keys_out = 0;
   bool replaced = false;
-  int bits = 0;           // the meshopt filter's bits (0: floats)
-  double bound = 0;       // in the path's unit (radians, local units, relative)
-  double max_error = 0;   // the checked error of the replacement
-  std::string reason;     // why it is kept (empty when replaced)
+  int bits = 0;          // the meshopt filter's bits (0: floats)
+  double bound = 0;      // in the path's unit (radians, local units, relative)
+  double max_error = 0;  // the checked error of the replacement
+  std::string reason;    // why it is kept (empty when replaced)
 };
 
 struct AnimationCandidate {

@@ -88,13 +88,14 @@ class SpanCheck {
 
 }  // namespace
 
-ReducedKeys reduce_keys(const AnimationSampler& original, AnimationPath path, const std::vector<float>& decoded,
-                        double bound) {
+ReducedKeys reduce_keys(const AnimationSampler& original, AnimationPath path,
+                        const std::vector<float>& decoded, double bound) {
   if (original.interpolation == Interpolation::CubicSpline)
     throw std::invalid_argument("reduce_keys: CUBICSPLINE samplers are not reduced");
   const std::size_t n = original.times.size();
   const int c = original.components;
-  if (n == 0 || c <= 0 || original.values.size() != n * std::size_t(c) || decoded.size() != original.values.size())
+  if (n == 0 || c <= 0 || original.values.size() != n * std::size_t(c) ||
+      decoded.size() != original.values.size())
     throw std::invalid_argument("reduce_keys: values do not match the keys");
   ReducedKeys out;
   auto keep = [&](std::size_t k) {

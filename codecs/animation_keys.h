@@ -36,8 +36,8 @@ struct ReducedKeys {
 // original's own when stored as floats). A track that one key reproduces everywhere (a constant
 // one) keeps that key alone. Throws std::invalid_argument for a CUBICSPLINE sampler or mismatched
 // sizes.
-ReducedKeys reduce_keys(const AnimationSampler& original, AnimationPath path, const std::vector<float>& decoded,
-                        double bound);
+ReducedKeys reduce_keys(const AnimationSampler& original, AnimationPath path,
+                        const std::vector<float>& decoded, double bound);
 
 // The largest error of the curve (times, values) under `original`'s interpolation against the
 // original's curve, at every original key, `per_interval` evenly spaced points inside every

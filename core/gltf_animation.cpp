@@ -127,8 +127,8 @@ class AnimationReader {
     }
     bool any = false;
     for (std::size_t s = 0; s < samplers.size(); ++s) {
-      AnimationSampler sampler = read_sampler(samplers[s], what + " sampler " + std::to_string(s), uses[s],
-                                              out.reason);
+      AnimationSampler sampler =
+          read_sampler(samplers[s], what + " sampler " + std::to_string(s), uses[s], out.reason);
       if (!sampler.times.empty()) {
         out.start = any ? std::min(out.start, sampler.times.front()) : sampler.times.front();
         out.end = any ? std::max(out.end, sampler.times.back()) : sampler.times.back();
@@ -139,8 +139,8 @@ class AnimationReader {
     return out;
   }
 
-  AnimationSampler read_sampler(const json& s, const std::string& what, const std::vector<AnimationPath>& uses,
-                                std::string& reason) {
+  AnimationSampler read_sampler(const json& s, const std::string& what,
+                                const std::vector<AnimationPath>& uses, std::string& reason) {
     if (!s.is_object()) d_.fail(what + " is not an object");
     const std::size_t n_acc = d_.array("accessors").size();
     AnimationSampler out;
@@ -169,7 +169,8 @@ class AnimationReader {
       if (d_.is_sparse(a) || !d_.has_data(a)) {
         // Valid glTF that jodtune does not read here: the animation is written back as read.
         if (reason.empty())
-          reason = what + ": accessor " + std::to_string(a) + (d_.is_sparse(a) ? " is sparse" : " has no data");
+          reason =
+              what + ": accessor " + std::to_string(a) + (d_.is_sparse(a) ? " is sparse" : " has no data");
         return out;
       }
     const std::size_t keys = in["count"].get<std::size_t>(), elements = acc["count"].get<std::size_t>();
@@ -189,7 +190,9 @@ class AnimationReader {
       const int want = *out.path == AnimationPath::Rotation ? 4 : *out.path == AnimationPath::Weights ? 1 : 3;
       if (out.components != want)
         d_.fail(what + ": " + animation_path_name(*out.path) + " output is not " +
-                (want == 4 ? "VEC4" : want == 3 ? "VEC3" : "SCALAR"));
+                (want == 4   ? "VEC4"
+                 : want == 3 ? "VEC3"
+                             : "SCALAR"));
       const int type = acc["componentType"].get<int>();
       if (!output_type_allowed(*out.path, type, acc.value("normalized", false)))
         d_.fail(what + ": " + animation_path_name(*out.path) + " output's component type " +
@@ -232,7 +235,8 @@ void slerp(const float* a, const float* b, double s, float* out) {
 }
 
 void normalize_quaternion(float* q) {
-  const double len = std::sqrt(double(q[0]) * q[0] + double(q[1]) * q[1] + double(q[2]) * q[2] + double(q[3]) * q[3]);
+  const double len =
+      std::sqrt(double(q[0]) * q[0] + double(q[1]) * q[1] + double(q[2]) * q[2] + double(q[3]) * q[3]);
   for (int k = 0; k < 4; ++k) q[k] = float(len > 0 ? q[k] / len : (k == 3 ? 1.0 : 0.0));
 }
 
@@ -264,12 +268,13 @@ void sample(const AnimationSampler& s, AnimationPath path, double t, float* out)
       std::copy(value(k), value(k) + n, out);
     } else if (cubic) {
       const float* v0 = value(k);
-      const float* b0 = &s.values[(3 * k + 2) * n];      // out-tangent of key k
-      const float* a1 = &s.values[(3 * (k + 1)) * n];    // in-tangent of key k + 1
+      const float* b0 = &s.values[(3 * k + 2) * n];    // out-tangent of key k
+      const float* a1 = &s.values[(3 * (k + 1)) * n];  // in-tangent of key k + 1
       const float* v1 = value(k + 1);
       const double u2 = u * u, u3 = u2 * u;
       const double h00 = 2 * u3 - 3 * u2 + 1, h10 = u3 - 2 * u2 + u, h01 = -2 * u3 + 3 * u2, h11 = u3 - u2;
-      for (int c = 0; c < n; ++c) out[c] = float(h00 * v0[c] + td * h10 * b0[c] + h01 * v1[c] + td * h11 * a1[c]);
+      for (int c = 0; c < n; ++c)
+        out[c] = float(h00 * v0[c] + td * h10 * b0[c] + h01 * v1[c] + td * h11 * a1[c]);
     } else if (path == AnimationPath::Rotation) {
       slerp(value(k), value(k + 1), u, out);
     } else {
@@ -325,7 +330,8 @@ std::vector<Eigen::Matrix4d> animated_locals(const GltfAsset& asset, const std::
 
 std::size_t animation_bytes(const AssetAnimation& animation) {
   std::vector<std::array<std::size_t, 3>> all;
-  for (const AnimationSampler& s : animation.samplers) all.insert(all.end(), s.ranges.begin(), s.ranges.end());
+  for (const AnimationSampler& s : animation.samplers)
+    all.insert(all.end(), s.ranges.begin(), s.ranges.end());
   return union_bytes(std::move(all));
 }
 

@@ -23,8 +23,8 @@ struct Document;
 enum class AnimationPath { Translation, Rotation, Scale, Weights };
 enum class Interpolation { Step, Linear, CubicSpline };
 
-const char* animation_path_name(AnimationPath path);      // "translation", ...
-const char* interpolation_name(Interpolation mode);       // "STEP", "LINEAR", "CUBICSPLINE"
+const char* animation_path_name(AnimationPath path);  // "translation", ...
+const char* interpolation_name(Interpolation mode);   // "STEP", "LINEAR", "CUBICSPLINE"
 
 // One sampler as read. `values` holds `components` floats per element (normalized integers mapped as
 // §3.11 says); CUBICSPLINE stores three elements per key: in-tangent, value, out-tangent.

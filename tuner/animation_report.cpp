@@ -5,10 +5,13 @@
 namespace jt::tuner {
 
 namespace {
-nlohmann::json optional_number(const std::optional<double>& v) { return v ? nlohmann::json(*v) : nlohmann::json(nullptr); }
+nlohmann::json optional_number(const std::optional<double>& v) {
+  return v ? nlohmann::json(*v) : nlohmann::json(nullptr);
+}
 }  // namespace
 
-AnimationSearchResult animation_result(const TuneResult& result, const GltfAsset& asset, const TuneOptions& options) {
+AnimationSearchResult animation_result(const TuneResult& result, const GltfAsset& asset,
+                                       const TuneOptions& options) {
   if (result.animations) return *result.animations;
   return kept_animations(asset, options.animations.mode == AnimationMode::Keep
                                     ? "kept: animations are kept as read (animation mode keep)"
@@ -18,21 +21,21 @@ AnimationSearchResult animation_result(const TuneResult& result, const GltfAsset
 void add_animation_report(nlohmann::json& asset_json, const AnimationSearchResult& r) {
   nlohmann::json list = nlohmann::json::array();
   for (const AnimationOutcome& a : r.animations)
-    list.push_back({{"animation", a.animation},
-                    {"name", a.name},
-                    {"channels", a.channels},
-                    {"keys_in", a.keys_in},
-                    {"keys_out", a.keys_out},
-                    {"bytes_in", a.bytes_in},
-                    {"bytes_out", a.bytes_out},
-                    {"tolerance", a.tolerance_degrees
-                                      ? nlohmann::json({{"rotation_degrees", *a.tolerance_degrees},
-                                                        {"translation", r.chosen->tolerance.translation},
-                                                        {"scale", r.chosen->tolerance.scale}})
-                                      : nlohmann::json(nullptr)},
-                    {"encoding", a.encoding},
-                    {"judged_times", a.judged_times},
-                    {"reason", a.reason}});
+    list.push_back(
+        {{"animation", a.animation},
+         {"name", a.name},
+         {"channels", a.channels},
+         {"keys_in", a.keys_in},
+         {"keys_out", a.keys_out},
+         {"bytes_in", a.bytes_in},
+         {"bytes_out", a.bytes_out},
+         {"tolerance", a.tolerance_degrees ? nlohmann::json({{"rotation_degrees", *a.tolerance_degrees},
+                                                             {"translation", r.chosen->tolerance.translation},
+                                                             {"scale", r.chosen->tolerance.scale}})
+                                           : nlohmann::json(nullptr)},
+         {"encoding", a.encoding},
+         {"judged_times", a.judged_times},
+         {"reason", a.reason}});
   asset_json["animations"] = list;
   asset_json["animation_bytes_in"] = r.bytes_in;
   asset_json["animation_bytes_out"] = r.bytes_out;
@@ -49,12 +52,14 @@ std::string animation_summary(const AnimationSearchResult& r) {
   if (r.animations.empty()) return "";
   std::string out;
   char buf[320];
-  std::snprintf(buf, sizeof buf, "  animations: %zu -> %zu bytes; %s\n", r.bytes_in, r.bytes_out, r.note.c_str());
+  std::snprintf(buf, sizeof buf, "  animations: %zu -> %zu bytes; %s\n", r.bytes_in, r.bytes_out,
+                r.note.c_str());
   out += buf;
   for (const AnimationOutcome& a : r.animations) {
-    std::snprintf(buf, sizeof buf, "  animation %zu%s%s%s: %zu channels, keys %zu -> %zu, %zu -> %zu bytes (%s)\n",
-                  a.animation, a.name.empty() ? "" : " (", a.name.c_str(), a.name.empty() ? "" : ")", a.channels,
-                  a.keys_in, a.keys_out, a.bytes_in, a.bytes_out, a.encoding.c_str());
+    std::snprintf(buf, sizeof buf,
+                  "  animation %zu%s%s%s: %zu channels, keys %zu -> %zu, %zu -> %zu bytes (%s)\n",
+                  a.animation, a.name.empty() ? "" : " (", a.name.c_str(), a.name.empty() ? "" : ")",
+                  a.channels, a.keys_in, a.keys_out, a.bytes_in, a.bytes_out, a.encoding.c_str());
     out += buf;
   }
   return out;

@@ -12,7 +12,8 @@ namespace jt::tuner {
 
 // The run's animation result, or every animation kept with the reason (--animations keep, no
 // candidate within budget).
-AnimationSearchResult animation_result(const TuneResult& result, const GltfAsset& asset, const TuneOptions& options);
+AnimationSearchResult animation_result(const TuneResult& result, const GltfAsset& asset,
+                                       const TuneOptions& options);
 
 void add_animation_report(nlohmann::json& asset_json, const AnimationSearchResult& animations);
 

@@ -67,7 +67,8 @@ class PoseJudge {
     std::vector<metric::cvvdp::Reference> references;  // one per camera
   };
 
-  PoseJudge(const RenderedScorer& scorer, const GltfAsset& asset, const std::vector<std::vector<double>>& times)
+  PoseJudge(const RenderedScorer& scorer, const GltfAsset& asset,
+            const std::vector<std::vector<double>>& times)
       : scorer_(scorer), asset_(asset), rest_(rest_trs(asset)) {
     materials_ = render::load_materials(asset);
     const auto& cameras = scorer.cameras();
@@ -99,7 +100,8 @@ class PoseJudge {
     double worst = 0;
     const auto& cameras = scorer_.cameras();
     for (const Time& time : times_) {
-      const std::vector<Eigen::Matrix4d> worlds = posed_worlds(asset_, rest_, animations[time.animation], time.t);
+      const std::vector<Eigen::Matrix4d> worlds =
+          posed_worlds(asset_, rest_, animations[time.animation], time.t);
       const render::Scene scene = render::build_scene(
           asset_,
           [&](std::size_t i) -> const PrimitiveGeometry& {
@@ -139,12 +141,15 @@ AnimationMode parse_animation_mode(const std::string& name) {
 
 std::string to_string(AnimationMode mode) { return mode == AnimationMode::Auto ? "auto" : "keep"; }
 
-AnimationReplacements AnimationSearchResult::slots() const { return chosen ? chosen->slots() : AnimationReplacements{}; }
+AnimationReplacements AnimationSearchResult::slots() const {
+  return chosen ? chosen->slots() : AnimationReplacements{};
+}
 
 std::vector<double> judged_times(const GltfAsset& asset, const AssetAnimation& animation) {
   if (!animation.reason.empty() || animation.samplers.empty()) return {};
   std::vector<double> keys;
-  for (const AnimationSampler& s : animation.samplers) keys.insert(keys.end(), s.times.begin(), s.times.end());
+  for (const AnimationSampler& s : animation.samplers)
+    keys.insert(keys.end(), s.times.begin(), s.times.end());
   std::sort(keys.begin(), keys.end());
   keys.erase(std::unique(keys.begin(), keys.end()), keys.end());
   if (keys.empty()) return {};
@@ -153,7 +158,8 @@ std::vector<double> judged_times(const GltfAsset& asset, const AssetAnimation& a
   for (std::size_t k = 0; k < keys.size(); ++k) {
     const std::vector<Eigen::Matrix4d> worlds = posed_worlds(asset, rest, animation, keys[k]);
     for (std::size_t n = 0; n < worlds.size(); ++n)
-      displacement[k] += (worlds[n].topRightCorner<3, 1>() - asset.nodes[n].world.topRightCorner<3, 1>()).norm();
+      displacement[k] +=
+          (worlds[n].topRightCorner<3, 1>() - asset.nodes[n].world.topRightCorner<3, 1>()).norm();
   }
   std::vector<double> out = {keys.front()};
   const double gap = 0.1 * (keys.back() - keys.front());
@@ -222,7 +228,8 @@ AnimationSearchResult search_animations(const CandidateGrid& grid, const AssetSo
   std::vector<ImageMaterials::Swap> swaps;
   if (images)
     for (std::size_t i = 0; i < images->replacements.size(); ++i)
-      if (!images->replacements[i].bytes.empty()) swaps.push_back({i, "chosen", &images->replacements[i].bytes});
+      if (!images->replacements[i].bytes.empty())
+        swaps.push_back({i, "chosen", &images->replacements[i].bytes});
   const std::shared_ptr<const render::MaterialSet> drawn = materials.with(swaps);
   const codecs::Encoded& encoded = grid.encoded(geometry);
   const double allowed = -search.threshold;
@@ -242,7 +249,8 @@ AnimationSearchResult search_animations(const CandidateGrid& grid, const AssetSo
   std::map<std::size_t, double> jods;
   auto candidate = [&](std::size_t level) -> const codecs::AnimationCandidate& {
     auto it = built.find(level);
-    if (it == built.end()) it = built.emplace(level, codecs::animation_candidate(asset, ladder[level], options.encoding)).first;
+    if (it == built.end())
+      it = built.emplace(level, codecs::animation_candidate(asset, ladder[level], options.encoding)).first;
     return it->second;
   };
   auto passes = [&](std::size_t level) {
@@ -297,11 +305,12 @@ AnimationSearchResult search_animations(const CandidateGrid& grid, const AssetSo
                " at every judged time, found by bisection";
   }
   char note[256];
-  std::snprintf(note, sizeof note,
-                "tolerance %.2f degrees (translation %.3g world units, scale %.3g): rendered JOD %.3f at the judged "
-                "times (%.3f with the animations as read)",
-                best.tolerance.rotation_degrees, best.tolerance.translation, best.tolerance.scale, *out.rendered_jod,
-                *out.keep_rendered_jod);
+  std::snprintf(
+      note, sizeof note,
+      "tolerance %.2f degrees (translation %.3g world units, scale %.3g): rendered JOD %.3f at the judged "
+      "times (%.3f with the animations as read)",
+      best.tolerance.rotation_degrees, best.tolerance.translation, best.tolerance.scale, *out.rendered_jod,
+      *out.keep_rendered_jod);
   out.note = note;
   out.seconds = seconds_since(start);
   return out;

@@ -56,9 +56,9 @@ struct AnimationSearchResult {
   std::vector<AnimationOutcome> animations;          // one per asset animation
   std::size_t bytes_in = 0, bytes_out = 0;           // all animations' bytes, in and out
   std::size_t file_bytes = 0, keep_file_bytes = 0;   // the GLB with the choice / with them kept
-  std::optional<double> rendered_jod;       // the choice's worst over the judged times and views
-  std::optional<double> keep_rendered_jod;  // the same with the animations as read
-  std::size_t judged = 0;                   // candidates rendered (the kept animations included)
+  std::optional<double> rendered_jod;                // the choice's worst over the judged times and views
+  std::optional<double> keep_rendered_jod;           // the same with the animations as read
+  std::size_t judged = 0;                            // candidates rendered (the kept animations included)
   double seconds = 0;
   std::string note;
   AnimationReplacements slots() const;  // the writer's view (empty: kept)

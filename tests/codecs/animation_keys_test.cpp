@@ -1,12 +1,13 @@
 // Keyframe reduction and animation candidates: never past the bound on dense sampling, a linear
 // ramp down to its ends, constant tracks to one key, STEP keys kept where the value changes; and the
 // writer's round trip of replaced samplers (floats and EXT_meshopt_compression).
+#include "codecs/animation_keys.h"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
 
 #include "codecs/animation_candidates.h"
-#include "codecs/animation_keys.h"
 #include "core/gltf_asset.h"
 #include "core/gltf_writer.h"
 #include "support/animated_test_assets.h"
@@ -99,12 +100,14 @@ TEST(AnimationCandidates, WriterRoundTripKeepsThePosesWithinTheBound) {
   for (AnimationEncoding e : {AnimationEncoding::Float, AnimationEncoding::Meshopt}) {
     const AnimationCandidate c = animation_candidate(in, animation_ladder(2.0)[3], e);
     ASSERT_TRUE(c.any_replaced());
-    const std::string path = dir.file(std::string("round_trip_") + animation_encoding_name(e) + ".glb").string();
+    const std::string path =
+        dir.file(std::string("round_trip_") + animation_encoding_name(e) + ".glb").string();
     write_asset(in, AssetReplacements(in.primitives.size()), path, {}, c.slots());
     const GltfAsset back = read_gltf_asset(path);
     ASSERT_EQ(back.animations.size(), 1u);
-    const bool meshopt = back.doc.value("extensionsRequired", nlohmann::json::array()).dump().find(
-                             "EXT_meshopt_compression") != std::string::npos;
+    const bool meshopt = back.doc.value("extensionsRequired", nlohmann::json::array())
+                             .dump()
+                             .find("EXT_meshopt_compression") != std::string::npos;
     EXPECT_EQ(meshopt, e == AnimationEncoding::Meshopt);
     for (std::size_t s = 0; s < in.animations[0].samplers.size(); ++s) {
       const AnimationSampler& a = in.animations[0].samplers[s];

@@ -1,12 +1,13 @@
 // Animations read and evaluated (glTF 2.0 §3.11, Appendix C), against closed forms, and the hostile
 // sampler data the reader refuses.
+#include "core/gltf_animation.h"
+
 #include <gtest/gtest.h>
 
 #include <Eigen/Geometry>
 #include <cmath>
 #include <cstring>
 
-#include "core/gltf_animation.h"
 #include "core/gltf_asset.h"
 #include "core/gltf_skin.h"
 #include "core/mesh_io.h"
@@ -27,7 +28,8 @@ AnimationSampler two_keys(Interpolation mode, int components, std::vector<float>
 
 TEST(GltfAnimation, SlerpMidpointIsHalfTheTurn) {
   const float h = float(std::sin(M_PI / 4)), c = float(std::cos(M_PI / 4));
-  const AnimationSampler s = two_keys(Interpolation::Linear, 4, {0, 0, 0, 1, 0, 0, h, c});  // 0 and 90 deg about z
+  const AnimationSampler s =
+      two_keys(Interpolation::Linear, 4, {0, 0, 0, 1, 0, 0, h, c});  // 0 and 90 deg about z
   float q[4];
   sample(s, AnimationPath::Rotation, 2.0, q);
   EXPECT_NEAR(q[2], std::sin(M_PI / 8), 1e-6);
@@ -134,7 +136,8 @@ std::size_t sampler_accessor(const nlohmann::json& doc, int sampler, const char*
 }
 
 // Where accessor a's element i starts in the binary chunk.
-std::size_t element_offset(const nlohmann::json& doc, std::size_t a, std::size_t bytes_per_element, std::size_t i) {
+std::size_t element_offset(const nlohmann::json& doc, std::size_t a, std::size_t bytes_per_element,
+                           std::size_t i) {
   const nlohmann::json& acc = doc["accessors"][a];
   return doc["bufferViews"][acc["bufferView"].get<std::size_t>()].value("byteOffset", std::size_t(0)) +
          acc.value("byteOffset", std::size_t(0)) + i * bytes_per_element;
@@ -163,7 +166,9 @@ TEST(GltfAnimation, HostileSamplersAreRefused) {
       "not finite");
   expect_refused(
       "bad_path.glb",
-      [](nlohmann::json& doc, std::string&) { doc["animations"][0]["channels"][0]["target"]["path"] = "colour"; },
+      [](nlohmann::json& doc, std::string&) {
+        doc["animations"][0]["channels"][0]["target"]["path"] = "colour";
+      },
       "is not one glTF defines");
   expect_refused(
       "bad_sampler.glb",

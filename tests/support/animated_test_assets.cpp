@@ -15,8 +15,8 @@ using nlohmann::json;
 namespace {
 
 // Appends floats to the binary chunk as a new view and accessor; returns the accessor.
-std::size_t add_floats(json& doc, std::string& bin, const std::vector<float>& v, int components, const char* type,
-                       bool bounds) {
+std::size_t add_floats(json& doc, std::string& bin, const std::vector<float>& v, int components,
+                       const char* type, bool bounds) {
   while (bin.size() % 4) bin.push_back('\0');
   json view = {{"buffer", 0}, {"byteOffset", bin.size()}, {"byteLength", v.size() * 4}};
   bin.append(reinterpret_cast<const char*>(v.data()), v.size() * 4);
@@ -51,15 +51,15 @@ GltfAsset animated_tube(const fs::path& dir) {
   }
   json& doc = p.doc;
   const std::size_t input = add_floats(doc, p.bin, times, 1, "SCALAR", true);
-  const std::size_t outputs[4] = {add_floats(doc, p.bin, rotation, 4, "VEC4", false),
-                                  add_floats(doc, p.bin, ramp, 3, "VEC3", false),
-                                  add_floats(doc, p.bin, scale, 3, "VEC3", false),
-                                  add_floats(doc, p.bin, steps, 3, "VEC3", false)};
+  const std::size_t outputs[4] = {
+      add_floats(doc, p.bin, rotation, 4, "VEC4", false), add_floats(doc, p.bin, ramp, 3, "VEC3", false),
+      add_floats(doc, p.bin, scale, 3, "VEC3", false), add_floats(doc, p.bin, steps, 3, "VEC3", false)};
   json samplers = json::array(), channels = json::array();
   const char* paths[4] = {"rotation", "translation", "scale", "translation"};
   const int nodes[4] = {3, 2, 4, 5};
   for (int s = 0; s < 4; ++s) {
-    samplers.push_back({{"input", input}, {"output", outputs[s]}, {"interpolation", s == 3 ? "STEP" : "LINEAR"}});
+    samplers.push_back(
+        {{"input", input}, {"output", outputs[s]}, {"interpolation", s == 3 ? "STEP" : "LINEAR"}});
     channels.push_back({{"sampler", s}, {"target", {{"node", nodes[s]}, {"path", paths[s]}}}});
   }
   doc["animations"] = json::array({{{"name", "wave"}, {"samplers", samplers}, {"channels", channels}}});

@@ -1,6 +1,8 @@
 // The animation search end to end on the generated animated tube: the judged times come from the
 // data, --animations keep writes every animation as read, --animations auto reduces the keys within
 // the chosen tolerance and reports it.
+#include "tuner/animation_search.h"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -10,7 +12,6 @@
 #include "core/gltf_asset.h"
 #include "support/animated_test_assets.h"
 #include "support/test_support.h"
-#include "tuner/animation_search.h"
 
 namespace jt::tuner {
 namespace {
