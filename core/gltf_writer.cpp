@@ -730,8 +730,8 @@ std::size_t write_asset(const GltfAsset& asset, const AssetReplacements& replace
                         const std::string& path, const ImageReplacements& images,
                         const AnimationReplacements& animations) {
   const std::filesystem::path target(path);
-  const AssetFiles files = serialize_asset(asset, replacements, asset_format_for(path), target.stem().string(),
-                                           images, animations);
+  const AssetFiles files = serialize_asset(asset, replacements, asset_format_for(path),
+                                           target.stem().string(), images, animations);
   const std::filesystem::path folder = target.parent_path();
   std::vector<std::filesystem::path> written;
   try {

@@ -358,7 +358,8 @@ Scene build_scene(const GltfAsset& asset, const GeometryOf& geometry_of,
   return build_scene(asset, geometry_of, std::move(materials), nullptr);
 }
 
-Scene build_scene(const GltfAsset& asset, const GeometryOf& geometry_of, std::shared_ptr<const MaterialSet> materials,
+Scene build_scene(const GltfAsset& asset, const GeometryOf& geometry_of,
+                  std::shared_ptr<const MaterialSet> materials,
                   const std::vector<Eigen::Matrix4d>* node_worlds) {
   Scene s;
   s.materials = std::move(materials);
@@ -407,7 +408,8 @@ Scene build_scene(const GltfAsset& asset, const GeometryOf& geometry_of, std::sh
       } else {
         // Posed, the node's world at the pose times its GPU instance's TRS (inst.world at rest).
         const bool posed = node_worlds && inst.node < node_worlds->size();
-        append_primitive(s, list, *g, posed ? Eigen::Matrix4d((*node_worlds)[inst.node] * inst.instance) : inst.world,
+        append_primitive(s, list, *g,
+                         posed ? Eigen::Matrix4d((*node_worlds)[inst.node] * inst.instance) : inst.world,
                          std::uint32_t(mat), label);
       }
     }

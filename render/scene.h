@@ -132,7 +132,8 @@ Scene build_scene(const GltfAsset& asset);  // the geometry as read
 // The same at a pose: `node_worlds` (one per asset.nodes, e.g. node_world_transforms of
 // animated_locals, core/gltf_animation.h) place every instance (its node's world times its GPU
 // instance's TRS) and every skin's joints; nullptr is the rest pose. Morph weights stay the defaults.
-Scene build_scene(const GltfAsset& asset, const GeometryOf& geometry_of, std::shared_ptr<const MaterialSet> materials,
+Scene build_scene(const GltfAsset& asset, const GeometryOf& geometry_of,
+                  std::shared_ptr<const MaterialSet> materials,
                   const std::vector<Eigen::Matrix4d>* node_worlds);
 // A bare mesh with the default grey material; per-corner normals when it has them, otherwise flat
 // shading, as glTF draws a primitive without NORMAL (jodtune's GLB of such a mesh has none, so

@@ -181,7 +181,8 @@ std::size_t AssetSource::write(std::size_t level, const codecs::EncodeOptions& o
 }
 
 std::size_t AssetSource::glb_bytes(std::size_t level, const codecs::EncodeOptions& options,
-                                   const ImageReplacements& images, const AnimationReplacements& animations) const {
+                                   const ImageReplacements& images,
+                                   const AnimationReplacements& animations) const {
   const std::vector<codecs::EncodedPrimitive> prims = encode_all(level, options);
   std::vector<DracoReplacement> replacements;
   return serialized_size(*asset_, draco_slots(*asset_, prims, replacements), AssetFormat::Glb, "candidate",

@@ -80,8 +80,8 @@ class AssetSource : public CandidateSource {
   std::size_t write(std::size_t level, const codecs::EncodeOptions& options, const std::string& path,
                     const ImageReplacements& images, const AnimationReplacements& animations = {}) const;
   // The GLB bytes of that file, without writing it.
-  std::size_t glb_bytes(std::size_t level, const codecs::EncodeOptions& options, const ImageReplacements& images,
-                        const AnimationReplacements& animations = {}) const;
+  std::size_t glb_bytes(std::size_t level, const codecs::EncodeOptions& options,
+                        const ImageReplacements& images, const AnimationReplacements& animations = {}) const;
   std::size_t uncompressed_bytes() const override;
   std::size_t uncompressed_geometry_bytes() const override;
 

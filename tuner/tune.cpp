@@ -144,8 +144,9 @@ TuneRun tune(const Mesh& mesh, const TuneOptions& options, std::unique_ptr<Candi
   if (out.chosen && out.within_budget && asset_source && options.animations.mode == AnimationMode::Auto &&
       !asset_source->asset().animations.empty()) {
     const auto animations_start = std::chrono::steady_clock::now();
-    out.animations = search_animations(grid, *asset_source, out.candidate_index[*out.chosen],
-                                       out.images ? &*out.images : nullptr, options.search, options.animations);
+    out.animations =
+        search_animations(grid, *asset_source, out.candidate_index[*out.chosen],
+                          out.images ? &*out.images : nullptr, options.search, options.animations);
     out.timings.animations = seconds_since(animations_start);
   }
 
@@ -186,8 +187,10 @@ std::size_t TuneRun::write_chosen(const std::string& path) const {
   const bool animations = result.animations && result.animations->chosen;
   if (images || animations) {
     const auto* asset_source = dynamic_cast<const AssetSource*>(&grid->source());
-    if (!asset_source) throw std::logic_error("image or animation replacements for a source that is not an asset");
-    return asset_source->write(c.level, chosen_options(), path, images ? result.images->slots() : ImageReplacements{},
+    if (!asset_source)
+      throw std::logic_error("image or animation replacements for a source that is not an asset");
+    return asset_source->write(c.level, chosen_options(), path,
+                               images ? result.images->slots() : ImageReplacements{},
                                result.animations ? result.animations->slots() : AnimationReplacements{});
   }
   return grid->write(c, path);
