@@ -59,49 +59,52 @@ std::size_t keys_of(const AssetAnimation& animation) {
 }
 
 // The reference posed at each judged time, rendered once per view; candidates are compared with it.
+// The key time or key-interval midpoint of `original` at which `candidate` (the same animation,
+// reduced) puts the nodes' origins farthest, in total, from where the original does: where dropping
+// keys shows most.
+double farthest_time(const GltfAsset& asset, const std::vector<NodeTrs>& rest, const AssetAnimation& original,
+                     const AssetAnimation& candidate) {
+  std::vector<double> times;
+  for (const AnimationSampler& s : original.samplers)
+    for (std::size_t k = 0; k < s.times.size(); ++k) {
+      times.push_back(s.times[k]);
+      if (k + 1 < s.times.size()) times.push_back(0.5 * (double(s.times[k]) + s.times[k + 1]));
+    }
+  std::sort(times.begin(), times.end());
+  times.erase(std::unique(times.begin(), times.end()), times.end());
+  double best = original.start, farthest = -1;
+  for (double t : times) {
+    const std::vector<Eigen::Matrix4d> a = posed_worlds(asset, rest, original, t);
+    const std::vector<Eigen::Matrix4d> b = posed_worlds(asset, rest, candidate, t);
+    double d = 0;
+    for (std::size_t n = 0; n < a.size(); ++n) d += (a[n].topRightCorner<3, 1>() - b[n].topRightCorner<3, 1>()).norm();
+    if (d > farthest) {
+      farthest = d;
+      best = t;
+    }
+  }
+  return best;
+}
+
 class PoseJudge {
  public:
-  struct Time {
-    std::size_t animation = 0;
-    double t = 0;
-    std::vector<metric::cvvdp::Reference> references;  // one per camera
-  };
+  PoseJudge(const RenderedScorer& scorer, const GltfAsset& asset)
+      : scorer_(scorer), asset_(asset), rest_(rest_trs(asset)), materials_(render::load_materials(asset)) {}
 
-  PoseJudge(const RenderedScorer& scorer, const GltfAsset& asset,
-            const std::vector<std::vector<double>>& times)
-      : scorer_(scorer), asset_(asset), rest_(rest_trs(asset)) {
-    materials_ = render::load_materials(asset);
-    const auto& cameras = scorer.cameras();
-    for (std::size_t a = 0; a < times.size(); ++a)
-      for (double t : times[a]) {
-        Time time;
-        time.animation = a;
-        time.t = t;
-        const std::vector<Eigen::Matrix4d> worlds = posed_worlds(asset, rest_, asset.animations[a], t);
-        const render::Scene scene = render::build_scene(
-            asset, [&](std::size_t i) -> const PrimitiveGeometry& { return asset.primitives[i].geometry; },
-            materials_, &worlds);
-        std::vector<std::unique_ptr<metric::cvvdp::Reference>> refs(cameras.size());
-        tbb::parallel_for(std::size_t(0), cameras.size(), [&](std::size_t k) {
-          refs[k] = std::make_unique<metric::cvvdp::Reference>(
-              to_cvvdp_image(render::render(scene, cameras[k], scorer.options().settings)),
-              scorer.options().viewing.display);
-        });
-        for (auto& r : refs) time.references.push_back(std::move(*r));
-        times_.push_back(std::move(time));
-      }
-  }
+  const std::vector<NodeTrs>& rest() const { return rest_; }
 
-  // The worst JOD over every judged time and view of the candidate (geometry, materials and the
-  // animations as decoded); stops at the first time whose worst view is below `allowed`.
+  // The worst JOD over the views at every (animation, time) of `times` of the candidate (geometry,
+  // materials and the animations as decoded); stops at the first time whose worst view is below
+  // `allowed`. The input posed at each time is rendered once, the first time it is judged.
   double score(const codecs::Encoded& geometry, const std::shared_ptr<const render::MaterialSet>& materials,
-               const std::vector<AssetAnimation>& animations, double allowed) {
+               const std::vector<AssetAnimation>& animations,
+               const std::vector<std::pair<std::size_t, double>>& times, double allowed) {
     ++judged_;
     double worst = 0;
     const auto& cameras = scorer_.cameras();
-    for (const Time& time : times_) {
-      const std::vector<Eigen::Matrix4d> worlds =
-          posed_worlds(asset_, rest_, animations[time.animation], time.t);
+    for (const auto& [animation, t] : times) {
+      const std::vector<metric::cvvdp::Reference>& references = reference(animation, t);
+      const std::vector<Eigen::Matrix4d> worlds = posed_worlds(asset_, rest_, animations[animation], t);
       const render::Scene scene = render::build_scene(
           asset_,
           [&](std::size_t i) -> const PrimitiveGeometry& {
@@ -110,7 +113,7 @@ class PoseJudge {
           materials, &worlds);
       std::vector<double> jod(cameras.size());
       tbb::parallel_for(std::size_t(0), cameras.size(), [&](std::size_t k) {
-        jod[k] = time.references[k]
+        jod[k] = references[k]
                      .compare(to_cvvdp_image(render::render(scene, cameras[k], scorer_.options().settings)))
                      .jod -
                  10.0;
@@ -123,11 +126,31 @@ class PoseJudge {
   std::size_t judged() const { return judged_; }
 
  private:
+  const std::vector<metric::cvvdp::Reference>& reference(std::size_t animation, double t) {
+    const auto key = std::make_pair(animation, t);
+    auto it = references_.find(key);
+    if (it != references_.end()) return it->second;
+    const auto& cameras = scorer_.cameras();
+    const std::vector<Eigen::Matrix4d> worlds = posed_worlds(asset_, rest_, asset_.animations[animation], t);
+    const render::Scene scene = render::build_scene(
+        asset_, [&](std::size_t i) -> const PrimitiveGeometry& { return asset_.primitives[i].geometry; },
+        materials_, &worlds);
+    std::vector<std::unique_ptr<metric::cvvdp::Reference>> refs(cameras.size());
+    tbb::parallel_for(std::size_t(0), cameras.size(), [&](std::size_t k) {
+      refs[k] = std::make_unique<metric::cvvdp::Reference>(
+          to_cvvdp_image(render::render(scene, cameras[k], scorer_.options().settings)),
+          scorer_.options().viewing.display);
+    });
+    std::vector<metric::cvvdp::Reference> out;
+    for (auto& r : refs) out.push_back(std::move(*r));
+    return references_.emplace(key, std::move(out)).first->second;
+  }
+
   const RenderedScorer& scorer_;
   const GltfAsset& asset_;
   std::vector<NodeTrs> rest_;
   std::shared_ptr<const render::MaterialSet> materials_;
-  std::vector<Time> times_;
+  std::map<std::pair<std::size_t, double>, std::vector<metric::cvvdp::Reference>> references_;
   std::size_t judged_ = 0;
 };
 
@@ -223,7 +246,10 @@ AnimationSearchResult search_animations(const CandidateGrid& grid, const AssetSo
   if (!any) return finish("kept: no animation can be evaluated");
 
   const RenderedScorer& scorer = *grid.rendered_scorer();
-  PoseJudge judge(scorer, asset, times);
+  PoseJudge judge(scorer, asset);
+  std::vector<std::pair<std::size_t, double>> fixed_times;
+  for (std::size_t a = 0; a < times.size(); ++a)
+    for (double t : times[a]) fixed_times.emplace_back(a, t);
   ImageMaterials materials(render::load_materials(asset), asset.name);
   std::vector<ImageMaterials::Swap> swaps;
   if (images)
@@ -234,7 +260,7 @@ AnimationSearchResult search_animations(const CandidateGrid& grid, const AssetSo
   const codecs::Encoded& encoded = grid.encoded(geometry);
   const double allowed = -search.threshold;
 
-  out.keep_rendered_jod = judge.score(encoded, drawn, asset.animations, allowed);
+  out.keep_rendered_jod = judge.score(encoded, drawn, asset.animations, fixed_times, allowed);
   if (*out.keep_rendered_jod < allowed) {
     out.judged = judge.judged();
     return finish("kept: the chosen geometry and images with the animations as read are at JOD " +
@@ -253,8 +279,16 @@ AnimationSearchResult search_animations(const CandidateGrid& grid, const AssetSo
       it = built.emplace(level, codecs::animation_candidate(asset, ladder[level], options.encoding)).first;
     return it->second;
   };
+  // Each candidate is judged at the fixed times and, per animation, where its own pose strays
+  // farthest from the input's.
+  std::map<std::size_t, std::vector<std::pair<std::size_t, double>>> times_of;
   auto passes = [&](std::size_t level) {
-    const double jod = judge.score(encoded, drawn, candidate(level).decoded, allowed);
+    std::vector<std::pair<std::size_t, double>> at = fixed_times;
+    for (std::size_t a = 0; a < times.size(); ++a)
+      if (!times[a].empty())
+        at.emplace_back(a, farthest_time(asset, judge.rest(), asset.animations[a], candidate(level).decoded[a]));
+    times_of[level] = at;
+    const double jod = judge.score(encoded, drawn, candidate(level).decoded, at, allowed);
     jods[level] = jod;
     return jod >= allowed;
   };
@@ -277,6 +311,10 @@ AnimationSearchResult search_animations(const CandidateGrid& grid, const AssetSo
     return finish("kept: tolerance " + fixed(best.tolerance.rotation_degrees, 2) +
                   " degrees passed but does not make the file smaller");
   out.chosen = best;
+  for (const auto& [a, t] : times_of[std::size_t(lo)])
+    if (std::find(out.animations[a].judged_times.begin(), out.animations[a].judged_times.end(), t) ==
+        out.animations[a].judged_times.end())
+      out.animations[a].judged_times.push_back(t);
   out.file_bytes = bytes;
   out.rendered_jod = jods[std::size_t(lo)];
   out.bytes_out = 0;

@@ -6,7 +6,9 @@
 //  - judged times, per animation: its first key time (the clip's first frame) and the 2 key times
 //    at which the nodes' origins are displaced most from rest in total (the second at least a tenth
 //    of the clip away from the first), so the poses judged are the ones far from the rest pose the
-//    geometry was judged at;
+//    geometry was judged at; and, for each candidate, the key time or key-interval midpoint at
+//    which its own decoded animation puts the node origins farthest from the input's, where its
+//    dropped keys show most;
 //  - the reference at each time: the input as read (geometry, images, animation) posed at that
 //    time, rendered once per view from the rest pose's cameras; a candidate: the chosen geometry and
 //    images with the candidate's decoded animation posed at the same time;
@@ -47,6 +49,7 @@ struct AnimationOutcome {
   std::size_t channels = 0, keys_in = 0, keys_out = 0, bytes_in = 0, bytes_out = 0;
   std::optional<double> tolerance_degrees;  // the chosen level's rotation bound (none: kept)
   std::string encoding = "float";           // "float" (as read, or plain floats) or "meshopt"
+  // The fixed judged times, then the chosen candidate's farthest-pose time when it is another.
   std::vector<double> judged_times;
   std::string reason;  // why it is kept, or how the level was chosen
 };
@@ -64,7 +67,7 @@ struct AnimationSearchResult {
   AnimationReplacements slots() const;  // the writer's view (empty: kept)
 };
 
-// The judged times of one animation (see the top of this file), ascending.
+// The fixed judged times of one animation (see the top of this file), ascending.
 std::vector<double> judged_times(const GltfAsset& asset, const AssetAnimation& animation);
 
 // Every animation as read, each with `reason` (for --animations keep and assets it cannot judge).

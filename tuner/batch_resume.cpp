@@ -93,6 +93,10 @@ json options_fingerprint(const BatchOptions& o) {
             {"qualities", t.images.qualities},
             {"min_side", t.images.min_side},
             {"fallback", t.images.fallback}}},
+          {"animations",
+           {{"mode", to_string(t.animations.mode)},
+            {"levels", t.animations.levels},
+            {"encoding", codecs::animation_encoding_name(t.animations.encoding)}}},
           {"write_files", o.write_files},
           {"best_effort", o.best_effort},
           {"confine_uris", o.uris.confine}};

@@ -75,7 +75,7 @@ TEST(AnimationSearch, AutoReducesWithinTheChosenTolerance) {
   EXPECT_EQ(a["keys_in"], 4 * test::kAnimatedTubeKeys);
   EXPECT_LT(a["keys_out"].get<int>(), a["keys_in"].get<int>());
   EXPECT_LT(a["bytes_out"].get<int>(), a["bytes_in"].get<int>());
-  EXPECT_EQ(a["judged_times"].size(), 3u);
+  EXPECT_GE(a["judged_times"].size(), 3u);  // the fixed three, and the choice's farthest pose
   ASSERT_TRUE(a["tolerance"].is_object()) << a.dump();
   EXPECT_EQ(a["encoding"], "meshopt");
   const nlohmann::json& search = report["asset"]["animation_search"];
