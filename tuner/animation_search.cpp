@@ -77,7 +77,8 @@ double farthest_time(const GltfAsset& asset, const std::vector<NodeTrs>& rest, c
     const std::vector<Eigen::Matrix4d> a = posed_worlds(asset, rest, original, t);
     const std::vector<Eigen::Matrix4d> b = posed_worlds(asset, rest, candidate, t);
     double d = 0;
-    for (std::size_t n = 0; n < a.size(); ++n) d += (a[n].topRightCorner<3, 1>() - b[n].topRightCorner<3, 1>()).norm();
+    for (std::size_t n = 0; n < a.size(); ++n)
+      d += (a[n].topRightCorner<3, 1>() - b[n].topRightCorner<3, 1>()).norm();
     if (d > farthest) {
       farthest = d;
       best = t;
@@ -286,7 +287,8 @@ AnimationSearchResult search_animations(const CandidateGrid& grid, const AssetSo
     std::vector<std::pair<std::size_t, double>> at = fixed_times;
     for (std::size_t a = 0; a < times.size(); ++a)
       if (!times[a].empty())
-        at.emplace_back(a, farthest_time(asset, judge.rest(), asset.animations[a], candidate(level).decoded[a]));
+        at.emplace_back(a,
+                        farthest_time(asset, judge.rest(), asset.animations[a], candidate(level).decoded[a]));
     times_of[level] = at;
     const double jod = judge.score(encoded, drawn, candidate(level).decoded, at, allowed);
     jods[level] = jod;
