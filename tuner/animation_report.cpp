@@ -13,6 +13,7 @@ nlohmann::json optional_number(const std::optional<double>& v) {
 AnimationSearchResult animation_result(const TuneResult& result, const GltfAsset& asset,
                                        const TuneOptions& options) {
   if (result.animations) return *result.animations;
+  if (asset.animations.empty()) return kept_animations(asset, "the asset has no animations");
   return kept_animations(asset, options.animations.mode == AnimationMode::Keep
                                     ? "kept: animations are kept as read (animation mode keep)"
                                     : "kept: no candidate within budget to build on");
