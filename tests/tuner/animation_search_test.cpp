@@ -5,7 +5,9 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <nlohmann/json.hpp>
 
 #include "codecs/animation_keys.h"
@@ -95,6 +97,29 @@ TEST(AnimationSearch, AutoReducesWithinTheChosenTolerance) {
                                                             : translation;
     EXPECT_LE(codecs::curve_error(x, *x.path, y.times, y.values, 30), bound) << "sampler " << s;
   }
+}
+
+}  // namespace
+}  // namespace jt::tuner
+
+namespace jt::tuner {
+namespace {
+
+TEST(AnimationSearch, TuneRefusesHostileSamplersInOneLine) {
+  const test::TempDir dir;
+  const auto path =
+      test::edited_animated_tube(dir.path(), "short_output.glb", [](nlohmann::json& doc, std::string&) {
+        // The ramp's output claims one element fewer than its input has keys.
+        const std::size_t out = doc["animations"][0]["samplers"][1]["output"].get<std::size_t>();
+        doc["accessors"][out]["count"] = test::kAnimatedTubeKeys - 1;
+      });
+  const std::string out = dir.file("never.glb").string();
+  const test::CliResult r = test::run_jodtune({"tune", path.string(), "--out", out});
+  EXPECT_NE(r.exit_code, 0);
+  EXPECT_NE(r.err.find(path.string()), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("sampler 1"), std::string::npos) << r.err;
+  EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+  EXPECT_FALSE(std::filesystem::exists(out));
 }
 
 }  // namespace
