@@ -5,6 +5,7 @@
 
 #include "core/file_bytes.h"
 #include "core/mesh_io.h"
+#include "tuner/animation_report.h"
 #include "tuner/asset_report.h"
 #include "tuner/decode_cost.h"
 #include "tuner/report.h"
@@ -86,10 +87,13 @@ TuneOutput finish_tune(const TuneInput& input, const std::string& input_path, co
   // nothing lost (its own geometry is the reference), so a larger choice loses to it.
   // (Only for a choice that is shipped: a failed search writes nothing and reports its best.)
   bool keep_input = false;
+  // The chosen file's bytes with its animations as the animation search chose them.
+  const std::size_t chosen_bytes = !o.asset                               ? 0
+                                   : r.animations && r.animations->chosen ? r.animations->file_bytes
+                                                                          : o.asset->output_bytes;
   if (o.asset && ship && options.grid.encode.codec == codecs::CodecChoice::Auto &&
-      o.asset->output_bytes > o.asset->input_bytes) {
+      chosen_bytes > o.asset->input_bytes) {
     keep_input = true;
-    const std::size_t chosen_bytes = o.asset->output_bytes;
     std::vector<ImageOutcome> images =
         kept_images(asset_source->asset(), "kept: the input is written unchanged");
     o.asset = asset_source->describe_unchanged(run.chosen_options());
@@ -121,6 +125,10 @@ TuneOutput finish_tune(const TuneInput& input, const std::string& input_path, co
     AssetOutcome& a = *o.asset;
     a.other_bytes = a.output_bytes - std::min(a.output_bytes, a.image_bytes + a.geometry_bytes_out);
     o.report["asset"] = asset_json(a);
+    add_animation_report(o.report["asset"],
+                         keep_input
+                             ? kept_animations(asset_source->asset(), "kept: the input is written unchanged")
+                             : animation_result(r, asset_source->asset(), options));
   }
   return o;
 }
