@@ -3,6 +3,7 @@
 // codec's decoded geometry; a forced codec respected; and a tuned file never larger than its input.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstring>
 #include <filesystem>
 #include <memory>
@@ -50,21 +51,38 @@ bool reads_meshopt(const jt::GltfAsset& asset, const jt::AssetPrimitive& p) {
 void expect_same_geometry(const jt::PrimitiveGeometry& a, const jt::PrimitiveGeometry& b,
                           const std::string& what) {
   ASSERT_EQ(a.attributes.size(), b.attributes.size()) << what;
-  for (std::size_t k = 0; k < a.attributes.size(); ++k) {
-    EXPECT_EQ(a.attributes[k].semantic, b.attributes[k].semantic) << what;
-    EXPECT_EQ(a.attributes[k].values, b.attributes[k].values) << what << " " << a.attributes[k].semantic;
+  // By semantic: Draco's decoder lists attributes in its own order.
+  for (const jt::VertexAttribute& x : a.attributes) {
+    const auto y = std::find_if(b.attributes.begin(), b.attributes.end(),
+                                [&](const jt::VertexAttribute& v) { return v.semantic == x.semantic; });
+    ASSERT_NE(y, b.attributes.end()) << what << " " << x.semantic;
+    EXPECT_EQ(x.values, y->values) << what << " " << x.semantic;
   }
   EXPECT_EQ(a.indices, b.indices) << what;
 }
 
-// skinned_tube_and_box: the skinned tube (joints and weights, which Draco keeps as lossless
-// generic attributes) is smaller as meshopt, the 24-vertex box smaller as Draco (meshopt's one
-// view per attribute costs more JSON than the box's streams).
+// skinned_tube_and_box, each codec forced and then auto: auto writes each primitive in whichever
+// costs fewer bytes (with weights at the bits their rule gives, Draco for both here; meshopt won the
+// tube while Draco kept weights lossless), and the file holds exactly what was judged.
 TEST(CodecChoice, AutoWritesEachPrimitiveInItsSmallerCodecAndTheJudgeSeesWhatIsWritten) {
   jt::test::TempDir dir;
   const auto asset = read_asset(jt::test::skinned_tube_and_box(dir.path(), 2.0).path);
   jt::tuner::AssetSource source(asset);
   source.build_levels({1.0}, {});
+  for (CodecChoice forced : {CodecChoice::Meshopt, CodecChoice::Draco}) {
+    const auto options = options_with(forced);
+    const jt::codecs::Encoded encoded = source.encode(0, options);
+    const fs::path out = dir.file(std::string(forced == CodecChoice::Meshopt ? "meshopt" : "draco") + ".glb");
+    EXPECT_EQ(source.write(0, options, out.string()), encoded.glb_bytes);
+    const jt::GltfAsset written = jt::read_gltf_asset(out.string());
+    ASSERT_EQ(written.primitives.size(), 2u);
+    for (std::size_t i = 0; i < 2; ++i) {
+      EXPECT_EQ(reads_meshopt(written, written.primitives[i]), forced == CodecChoice::Meshopt) << i;
+      EXPECT_EQ(written.primitives[i].draco, forced == CodecChoice::Draco) << i;
+      expect_same_geometry(written.primitives[i].geometry, encoded.primitives[i],
+                           "forced, primitive " + std::to_string(i));
+    }
+  }
   const auto options = options_with(CodecChoice::Auto);
   const jt::tuner::AssetOutcome outcome = source.describe(0, options);
   ASSERT_EQ(outcome.primitives.size(), 2u);
@@ -80,9 +98,8 @@ TEST(CodecChoice, AutoWritesEachPrimitiveInItsSmallerCodecAndTheJudgeSeesWhatIsW
       EXPECT_EQ(p.codec == "input", p.input_bytes <= best);
     }
   }
-  EXPECT_EQ(outcome.primitives[0].codec, "meshopt");
+  EXPECT_EQ(outcome.primitives[0].codec, "draco");
   EXPECT_EQ(outcome.primitives[1].codec, "draco");
-  EXPECT_GT(outcome.decode_seconds_meshopt, 0.0);
   EXPECT_GT(outcome.decode_seconds_draco, 0.0);
 
   // The file holds what was judged: each primitive read back is the candidate's decoded geometry.
@@ -92,9 +109,10 @@ TEST(CodecChoice, AutoWritesEachPrimitiveInItsSmallerCodecAndTheJudgeSeesWhatIsW
   EXPECT_EQ(bytes, encoded.glb_bytes);
   const jt::GltfAsset written = jt::read_gltf_asset(out.string());
   ASSERT_EQ(written.primitives.size(), 2u);
-  EXPECT_TRUE(reads_meshopt(written, written.primitives[0]));
-  EXPECT_FALSE(written.primitives[0].draco);
-  EXPECT_TRUE(written.primitives[1].draco);
+  for (std::size_t i = 0; i < 2; ++i) {
+    EXPECT_EQ(reads_meshopt(written, written.primitives[i]), outcome.primitives[i].codec == "meshopt") << i;
+    EXPECT_EQ(written.primitives[i].draco, outcome.primitives[i].codec == "draco") << i;
+  }
   for (std::size_t i = 0; i < 2; ++i)
     expect_same_geometry(written.primitives[i].geometry, encoded.primitives[i],
                          "primitive " + std::to_string(i));
