@@ -6,16 +6,11 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <stdexcept>
 
 namespace jt::tuner {
 
 namespace {
-
-// Channel c (0-3 = R, G, B, A) of a pixel of any channel count.
-inline double channel(const std::uint8_t* p, int channels, int c) {
-  if (c == 3) return channels == 2 ? p[1] : channels == 4 ? p[3] : 255.0;
-  return channels <= 2 ? p[0] : p[c];
-}
 
 bool any_alpha(const Image8& image) {
   if (image.channels != 2 && image.channels != 4) return false;
@@ -39,31 +34,92 @@ std::string ImageCandidate::describe() const {
   return buf;
 }
 
+namespace {
+
+// Channel c (0-3 = R, G, B, A) of a pixel of N channels, N known at compile time.
+template <int N>
+inline double channel_of(const std::uint8_t* p, int c) {
+  if (c == 3) return N == 2 ? p[1] : N == 4 ? p[3] : 255.0;
+  return N <= 2 ? p[0] : p[c];
+}
+
+// The squared differences magnified_psnr sums, with the candidate's (N) and the original's (M)
+// channel counts as template arguments and each column's taps computed once, so the pixel loop has
+// no branch on the layout. The arithmetic and the order of the sum are channel()'s loop's.
+template <int N, int M>
+double magnified_squared_error(const Image8& original, const Image8& candidate, int channels) {
+  const int W = original.width, H = original.height, w = candidate.width, h = candidate.height;
+  struct Tap {
+    int x0, x1;
+    double t;
+  };
+  std::vector<Tap> columns(static_cast<std::size_t>(W));
+  for (int x = 0; x < W; ++x) {
+    // Texel centres at half-integers, as the renderer samples, clamped at the edges.
+    const double fx = std::clamp((x + 0.5) * w / W - 0.5, 0.0, double(w - 1));
+    const int x0 = int(fx);
+    columns[std::size_t(x)] = {x0 * N, std::min(x0 + 1, w - 1) * N, fx - x0};
+  }
+  const std::size_t row = std::size_t(w) * N;
+  double sum = 0;
+  for (int y = 0; y < H; ++y) {
+    const double fy = std::clamp((y + 0.5) * h / H - 0.5, 0.0, double(h - 1));
+    const int y0 = int(fy), y1 = std::min(y0 + 1, h - 1);
+    const double ty = fy - y0;
+    const std::uint8_t* r0 = candidate.pixels.data() + std::size_t(y0) * row;
+    const std::uint8_t* r1 = candidate.pixels.data() + std::size_t(y1) * row;
+    const std::uint8_t* o = original.pixels.data() + std::size_t(y) * std::size_t(W) * M;
+    for (int x = 0; x < W; ++x, o += M) {
+      const Tap& tap = columns[std::size_t(x)];
+      const double tx = tap.t;
+      const std::uint8_t *a = r0 + tap.x0, *b = r0 + tap.x1, *c = r1 + tap.x0, *d = r1 + tap.x1;
+      for (int k = 0; k < channels; ++k) {
+        const double v = (1 - ty) * ((1 - tx) * channel_of<N>(a, k) + tx * channel_of<N>(b, k)) +
+                         ty * ((1 - tx) * channel_of<N>(c, k) + tx * channel_of<N>(d, k));
+        const double e = v - channel_of<M>(o, k);
+        sum += e * e;
+      }
+    }
+  }
+  return sum;
+}
+
+template <int N>
+double magnified_squared_error(const Image8& original, const Image8& candidate, int channels) {
+  switch (original.channels) {
+    case 1:
+      return magnified_squared_error<N, 1>(original, candidate, channels);
+    case 2:
+      return magnified_squared_error<N, 2>(original, candidate, channels);
+    case 3:
+      return magnified_squared_error<N, 3>(original, candidate, channels);
+    default:
+      return magnified_squared_error<N, 4>(original, candidate, channels);
+  }
+}
+
+}  // namespace
+
 double magnified_psnr(const Image8& original, const Image8& candidate, bool alpha) {
   const int channels = alpha ? 4 : 3;
   const int W = original.width, H = original.height, w = candidate.width, h = candidate.height;
   if (W <= 0 || H <= 0 || w <= 0 || h <= 0) return 0.0;
+  if (original.channels < 1 || original.channels > 4 || candidate.channels < 1 || candidate.channels > 4)
+    throw std::invalid_argument("magnified_psnr: images need 1 to 4 channels");
   double sum = 0;
-  for (int y = 0; y < H; ++y) {
-    // Texel centres at half-integers, as the renderer samples, clamped at the edges.
-    const double fy = std::clamp((y + 0.5) * h / H - 0.5, 0.0, double(h - 1));
-    const int y0 = int(fy), y1 = std::min(y0 + 1, h - 1);
-    const double ty = fy - y0;
-    for (int x = 0; x < W; ++x) {
-      const double fx = std::clamp((x + 0.5) * w / W - 0.5, 0.0, double(w - 1));
-      const int x0 = int(fx), x1 = std::min(x0 + 1, w - 1);
-      const double tx = fx - x0;
-      const std::uint8_t* o = original.at(x, y);
-      const std::uint8_t *a = candidate.at(x0, y0), *b = candidate.at(x1, y0), *c = candidate.at(x0, y1),
-                         *d = candidate.at(x1, y1);
-      for (int k = 0; k < channels; ++k) {
-        const int n = candidate.channels;
-        const double v = (1 - ty) * ((1 - tx) * channel(a, n, k) + tx * channel(b, n, k)) +
-                         ty * ((1 - tx) * channel(c, n, k) + tx * channel(d, n, k));
-        const double e = v - channel(o, original.channels, k);
-        sum += e * e;
-      }
-    }
+  switch (candidate.channels) {
+    case 1:
+      sum = magnified_squared_error<1>(original, candidate, channels);
+      break;
+    case 2:
+      sum = magnified_squared_error<2>(original, candidate, channels);
+      break;
+    case 3:
+      sum = magnified_squared_error<3>(original, candidate, channels);
+      break;
+    default:
+      sum = magnified_squared_error<4>(original, candidate, channels);
+      break;
   }
   const double mse = sum / (double(W) * double(H) * channels);
   return mse > 0 ? 10.0 * std::log10(255.0 * 255.0 / mse) : std::numeric_limits<double>::infinity();
