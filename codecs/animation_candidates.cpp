@@ -50,13 +50,7 @@ namespace {
 std::vector<float> filter_round_trip(const std::vector<float>& values, AnimationPath path, int bits) {
   if (path == AnimationPath::Rotation) {
     const std::size_t count = values.size() / 4;
-    std::vector<float> unit(values);
-    for (std::size_t i = 0; i < count; ++i) {
-      float* q = &unit[4 * i];
-      const double len =
-          std::sqrt(double(q[0]) * q[0] + double(q[1]) * q[1] + double(q[2]) * q[2] + double(q[3]) * q[3]);
-      for (int k = 0; k < 4; ++k) q[k] = len > 0 ? float(q[k] / len) : (k == 3 ? 1.0f : 0.0f);
-    }
+    const std::vector<float> unit = unit_quaternions(values);
     std::vector<std::int16_t> encoded(count * 4);
     meshopt_encodeFilterQuat(encoded.data(), count, 8, bits, unit.data());
     meshopt_decodeFilterQuat(encoded.data(), count, 8);

@@ -79,6 +79,10 @@ struct MeshoptSampler {
   bool output_normalized = false;
   std::vector<float> decoded_output;  // what the output view decodes to, as floats
 };
+// Each xyzw quaternion divided by its length (a zero one becomes the identity), as the quaternion
+// filter needs its input.
+std::vector<float> unit_quaternions(const std::vector<float>& xyzw);
+
 MeshoptSampler encode_meshopt_sampler(const std::vector<float>& times, const std::vector<float>& values,
                                       int components, const std::string& path, int bits);
 

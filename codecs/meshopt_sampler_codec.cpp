@@ -22,6 +22,17 @@ std::vector<std::uint8_t> float_bytes(const std::vector<float>& values) {
 
 }  // namespace
 
+std::vector<float> unit_quaternions(const std::vector<float>& xyzw) {
+  std::vector<float> unit(xyzw);
+  for (std::size_t i = 0; i + 3 < unit.size(); i += 4) {
+    float* q = &unit[i];
+    const double len =
+        std::sqrt(double(q[0]) * q[0] + double(q[1]) * q[1] + double(q[2]) * q[2] + double(q[3]) * q[3]);
+    for (int k = 0; k < 4; ++k) q[k] = len > 0 ? float(q[k] / len) : (k == 3 ? 1.0f : 0.0f);
+  }
+  return unit;
+}
+
 MeshoptSampler encode_meshopt_sampler(const std::vector<float>& times, const std::vector<float>& values,
                                       int components, const std::string& path, int bits) {
   if (times.empty()) throw std::invalid_argument("encode_meshopt_sampler: no keyframes");
@@ -43,13 +54,7 @@ MeshoptSampler encode_meshopt_sampler(const std::vector<float>& times, const std
   out.output_components = components;
   const std::size_t count = values.size() / std::size_t(components);
   if (rotation) {
-    std::vector<float> unit(values);
-    for (std::size_t i = 0; i < count; ++i) {
-      float* q = &unit[4 * i];
-      const double len =
-          std::sqrt(double(q[0]) * q[0] + double(q[1]) * q[1] + double(q[2]) * q[2] + double(q[3]) * q[3]);
-      for (int k = 0; k < 4; ++k) q[k] = len > 0 ? float(q[k] / len) : (k == 3 ? 1.0f : 0.0f);
-    }
+    const std::vector<float> unit = unit_quaternions(values);
     std::vector<std::uint8_t> bytes(count * 8);
     meshopt_encodeFilterQuat(bytes.data(), count, 8, bits, unit.data());
     out.output = attribute_view(bytes, count, 8, MeshoptFilter::Quaternion, 0);

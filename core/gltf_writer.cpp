@@ -353,23 +353,29 @@ struct Builder {
 
   // A primitive as EXT_meshopt_compression views (core/meshopt_views.h): one accessor per view,
   // shaped as `g`'s attribute, the indices last.
+  // One EXT_meshopt_compression view: its stream, and the decoded view's length (with the stride
+  // of vertex data, which glTF requires of attribute views, and the view's target when it has one).
+  std::size_t add_compressed_view(const MeshoptView& mv, bool vertex_data) {
+    json ext = {{"byteLength", mv.stream.size()},
+                {"byteStride", mv.byte_stride},
+                {"count", mv.count},
+                {"mode", meshopt_mode_name(mv.mode)}};
+    if (mv.filter != MeshoptFilter::None) ext["filter"] = meshopt_filter_name(mv.filter);
+    json view = {{"byteLength", mv.decoded_bytes()}};
+    if (vertex_data) view["byteStride"] = mv.byte_stride;
+    if (mv.target) view["target"] = mv.target;
+    view["extensions"]["EXT_meshopt_compression"] = ext;
+    return add_meshopt_view(
+        std::string_view(reinterpret_cast<const char*>(mv.stream.data()), mv.stream.size()), 0, view);
+  }
+
   void write_meshopt(json& prim, const PrimitiveGeometry& g, const MeshoptPrimitive& m) {
     if (m.views.size() != g.attributes.size() + 1)
       throw std::invalid_argument(
           "serialize_asset: a meshopt replacement needs one view per attribute and one for indices");
     auto view_of = [&](const MeshoptView& mv, bool vertex_data) {
-      json ext = {{"byteLength", mv.stream.size()},
-                  {"byteStride", mv.byte_stride},
-                  {"count", mv.count},
-                  {"mode", meshopt_mode_name(mv.mode)}};
-      if (mv.filter != MeshoptFilter::None) ext["filter"] = meshopt_filter_name(mv.filter);
-      json view = {{"byteLength", mv.decoded_bytes()}};
-      if (vertex_data) view["byteStride"] = mv.byte_stride;
-      if (mv.target) view["target"] = mv.target;
-      view["extensions"]["EXT_meshopt_compression"] = ext;
       geometry_bytes += mv.stream.size();
-      return add_meshopt_view(
-          std::string_view(reinterpret_cast<const char*>(mv.stream.data()), mv.stream.size()), 0, view);
+      return add_compressed_view(mv, vertex_data);
     };
     json attributes = json::object();
     for (std::size_t i = 0; i < g.attributes.size(); ++i) {
@@ -441,16 +447,8 @@ struct Builder {
       throw std::invalid_argument("serialize_asset: an animation replacement's keys and values disagree");
     const bool meshopt = r.meshopt_input.has_value();
     auto meshopt_view = [&](const MeshoptView& mv) {
-      json ext = {{"byteLength", mv.stream.size()},
-                  {"byteStride", mv.byte_stride},
-                  {"count", mv.count},
-                  {"mode", meshopt_mode_name(mv.mode)}};
-      if (mv.filter != MeshoptFilter::None) ext["filter"] = meshopt_filter_name(mv.filter);
-      json view = {{"byteLength", mv.decoded_bytes()}};
-      view["extensions"]["EXT_meshopt_compression"] = ext;
       animation_bytes += mv.stream.size();
-      return add_meshopt_view(
-          std::string_view(reinterpret_cast<const char*>(mv.stream.data()), mv.stream.size()), 0, view);
+      return add_compressed_view(mv, false);
     };
     auto float_view = [&](const std::vector<float>& v) {
       animation_bytes += v.size() * 4;
