@@ -12,6 +12,7 @@
 #include "cli/tune_cli.h"
 #include "core/file_bytes.h"
 #include "core/mesh_io.h"
+#include "core/seconds_since.h"
 #include "lod/simplify.h"
 #include "tuner/asset_candidates.h"
 #include "tuner/tune_input.h"
@@ -29,10 +30,6 @@ struct SimplifyArgs {
   jt::cli::InputCli input;
 };
 
-double seconds_since(std::chrono::steady_clock::time_point t) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count();
-}
-
 int run_single(const SimplifyArgs& a, const jt::Mesh& mesh, jt::lod::SimplifyOptions opt) {
   if (a.out.empty()) throw std::runtime_error("--out FILE is required (or use --chain --out-dir DIR)");
   if ((a.ratio > 0.0) == (a.faces > 0))
@@ -41,7 +38,7 @@ int run_single(const SimplifyArgs& a, const jt::Mesh& mesh, jt::lod::SimplifyOpt
   opt.target_faces = a.faces;
   const auto start = std::chrono::steady_clock::now();
   const jt::lod::SimplifyResult r = jt::lod::simplify(mesh, opt);
-  const double seconds = seconds_since(start);
+  const double seconds = jt::seconds_since(start);
   jt::save_mesh(r.mesh, a.out);
   nlohmann::json j;
   j["file"] = a.out;
@@ -90,7 +87,7 @@ int run_asset(const SimplifyArgs& a, const jt::tuner::TuneInput& input, const jt
   const auto start = std::chrono::steady_clock::now();
   jt::tuner::AssetSource source(input.asset);
   const auto& levels = source.build_levels(ratios, opt);
-  const double seconds = seconds_since(start);
+  const double seconds = jt::seconds_since(start);
   const std::string stem = fs::path(a.mesh).stem().string();
   nlohmann::json out = nlohmann::json::array();
   for (std::size_t i = 0; i < levels.size(); ++i) {
@@ -130,7 +127,7 @@ int run_chain(const SimplifyArgs& a, const jt::Mesh& mesh, const jt::lod::Simpli
   fs::create_directories(a.out_dir);
   const auto start = std::chrono::steady_clock::now();
   const auto chain = jt::lod::simplify_chain(mesh, a.ratios, opt);
-  const double seconds = seconds_since(start);
+  const double seconds = jt::seconds_since(start);
   const std::string stem = fs::path(a.mesh).stem().string();
   nlohmann::json levels = nlohmann::json::array();
   for (std::size_t i = 0; i < chain.size(); ++i) {

@@ -11,14 +11,11 @@
 #include "core/file_bytes.h"
 #include "core/mesh_readers.h"
 #include "core/mesh_writers.h"
+#include "core/seconds_since.h"
 
 namespace jt::codecs {
 
 namespace {
-
-double seconds_since(std::chrono::steady_clock::time_point start) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-}
 
 std::vector<std::uint8_t> encode_drc(const draco::Mesh& dm, const EncodeOptions& o) {
   draco::Encoder encoder;

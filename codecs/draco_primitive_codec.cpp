@@ -9,13 +9,11 @@
 #include <stdexcept>
 #include <string>
 
+#include "core/seconds_since.h"
+
 namespace jt::codecs {
 
 namespace {
-
-double seconds_since(std::chrono::steady_clock::time_point start) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-}
 
 void check_bits(int bits, const char* what) {
   if (bits < 0 || bits > 30)

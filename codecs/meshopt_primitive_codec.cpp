@@ -14,14 +14,11 @@
 #include "codecs/meshopt_streams.h"
 #include "core/component_values.h"
 #include "core/mesh_io.h"
+#include "core/seconds_since.h"
 
 namespace jt::codecs {
 
 namespace {
-
-double seconds_since(std::chrono::steady_clock::time_point start) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-}
 
 bool starts_with(const std::string& s, const char* prefix) { return s.rfind(prefix, 0) == 0; }
 

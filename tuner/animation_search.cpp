@@ -11,15 +11,12 @@
 #include <stdexcept>
 
 #include "core/gltf_skin.h"
+#include "core/seconds_since.h"
 #include "tuner/image_materials.h"
 
 namespace jt::tuner {
 
 namespace {
-
-double seconds_since(std::chrono::steady_clock::time_point start) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-}
 
 std::string fixed(double v, int digits) {
   char buf[64];

@@ -10,15 +10,12 @@
 #include <stdexcept>
 #include <string>
 
+#include "core/seconds_since.h"
 #include "core/sha256.h"
 
 namespace jt::tuner {
 
 namespace {
-double seconds_since(std::chrono::steady_clock::time_point start) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-}
-
 std::vector<std::string> split(const std::string& text, char sep) {
   std::vector<std::string> parts;
   std::stringstream in(text);

@@ -11,6 +11,7 @@
 
 #include "core/mesh_io.h"
 #include "core/meshopt_views.h"
+#include "core/seconds_since.h"
 
 namespace jt::tuner {
 
@@ -56,10 +57,6 @@ std::vector<MeshoptJob> meshopt_jobs(const GltfAsset& asset) {
     out.push_back(j);
   }
   return out;
-}
-
-double seconds_since(std::chrono::steady_clock::time_point start) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }
 
 void decode_draco(std::string_view stream, const std::string& name) {

@@ -8,13 +8,11 @@
 #include <limits>
 #include <stdexcept>
 
+#include "core/seconds_since.h"
+
 namespace jt::tuner {
 
 namespace {
-double seconds_since(std::chrono::steady_clock::time_point start) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-}
-
 void check_options(const RenderedOptions& o) {
   const int max_views = static_cast<int>(render::view_directions().size());
   if (o.views < 1 || o.views > max_views)

@@ -3,15 +3,12 @@
 #include <chrono>
 #include <stdexcept>
 
+#include "core/seconds_since.h"
 #include "tuner/asset_candidates.h"
 
 namespace jt::tuner {
 
 namespace {
-
-double seconds_since(std::chrono::steady_clock::time_point start) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-}
 
 // Forwards to the grid and reports progress after each scoring round.
 class ProgressEvaluator : public CandidateEvaluator {
