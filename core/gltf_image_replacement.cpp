@@ -9,6 +9,19 @@
 
 namespace jt {
 
+bool any_replaced(const std::vector<ImageReplacement>& per_image) {
+  return std::any_of(per_image.begin(), per_image.end(),
+                     [](const ImageReplacement& r) { return !r.bytes.empty(); });
+}
+
+ImageReplacements replacement_slots(const std::vector<ImageReplacement>& per_image, bool fallback) {
+  ImageReplacements r;
+  r.fallback = fallback;
+  if (!any_replaced(per_image)) return r;
+  for (const ImageReplacement& rep : per_image) r.by_image.push_back(rep.bytes.empty() ? nullptr : &rep);
+  return r;
+}
+
 using nlohmann::json;
 
 namespace {

@@ -34,6 +34,11 @@ struct ImageReplacements {
   bool fallback = false;
 };
 
+// One ImageReplacement per image, empty bytes for an image kept: whether any is replaced, and the
+// writer's view of them (empty, replacing none, when none is).
+bool any_replaced(const std::vector<ImageReplacement>& per_image);
+ImageReplacements replacement_slots(const std::vector<ImageReplacement>& per_image, bool fallback = false);
+
 // What the writer does with each image of the output document.
 struct ImagePlan {
   // One per output image (the input's, then any appended fallback alternatives): the bytes to

@@ -137,18 +137,9 @@ std::size_t bisect(long lo, std::size_t hi, Passes passes) {
 
 }  // namespace
 
-ImageReplacements ImageSearchResult::slots() const {
-  ImageReplacements r;
-  r.fallback = fallback;
-  if (!any_replaced()) return r;
-  for (const ImageReplacement& rep : replacements) r.by_image.push_back(rep.bytes.empty() ? nullptr : &rep);
-  return r;
-}
+ImageReplacements ImageSearchResult::slots() const { return replacement_slots(replacements, fallback); }
 
-bool ImageSearchResult::any_replaced() const {
-  return std::any_of(replacements.begin(), replacements.end(),
-                     [](const ImageReplacement& r) { return !r.bytes.empty(); });
-}
+bool ImageSearchResult::any_replaced() const { return jt::any_replaced(replacements); }
 
 std::vector<ImageOutcome> kept_images(const GltfAsset& asset, const std::string& reason) {
   const std::vector<codecs::ImageUse> uses = codecs::image_uses(asset.doc);

@@ -50,17 +50,9 @@ std::vector<render::TexelReads> reads_over_views(const render::Scene& scene,
 
 }  // namespace
 
-ImageReplacements LevelImages::slots() const {
-  ImageReplacements r;
-  if (!any_replaced()) return r;
-  for (const ImageReplacement& rep : replacements) r.by_image.push_back(rep.bytes.empty() ? nullptr : &rep);
-  return r;
-}
+ImageReplacements LevelImages::slots() const { return replacement_slots(replacements); }
 
-bool LevelImages::any_replaced() const {
-  return std::any_of(replacements.begin(), replacements.end(),
-                     [](const ImageReplacement& r) { return !r.bytes.empty(); });
-}
+bool LevelImages::any_replaced() const { return jt::any_replaced(replacements); }
 
 LevelImages size_level_images(const GltfAsset& asset, const RenderedScorer& base,
                               const codecs::Encoded& level, double swap_distance,
